@@ -1,6 +1,7 @@
 // hsri3d injury: the injury data of a run (report Table 15 pages 2-5 and the modern criteria), or
 // the criteria of one channel of a CSV file (HIC, severity index, 3 ms clips, CFC filtering).
-//   hsri3d injury DECK [--basis steps|print] [--severity resultant|ap] [--json FILE]
+//   hsri3d injury DECK [--basis steps|print] [--severity resultant|ap] [--head-pitch euler|body]
+//                      [--crossing linear|1971] [--as-1971] [--json FILE]
 //   hsri3d injury --csv FILE --column NAME [--time-column t] [--scale S] [--cfc N]
 //                 [--filtered FILE]
 #include <fmt/format.h>
@@ -21,6 +22,9 @@ namespace {
 struct InjuryArgs {
   std::string deck, csv, column, time_column = "t", json, filtered, basis = "steps";
   std::string severity = "resultant";
+  std::string head_pitch = "euler";
+  std::string crossing = "linear";
+  bool as_1971 = false;
   double scale = 1.0;
   int cfc = 0;
 };
@@ -117,6 +121,14 @@ const RegisterCommand reg([](CLI::App& app) {
   sub->add_option("--severity", a->severity,
                   "severity index of the head resultant or of its A-P component (1971 STASH)")
       ->check(CLI::IsMember({"resultant", "ap"}));
+  sub->add_option("--head-pitch", a->head_pitch,
+                  "page 4 head pitch acceleration: euler (pitch angle, as the report) or body (j2)")
+      ->check(CLI::IsMember({"euler", "body"}));
+  sub->add_option("--crossing", a->crossing,
+                  "start of a magnitude excursion: linear or 1971 (the report's EXCES arithmetic)")
+      ->check(CLI::IsMember({"linear", "1971"}));
+  sub->add_flag("--as-1971", a->as_1971,
+                "as the 1971 program: --basis print --crossing 1971 --severity ap");
   sub->add_option("--json", a->json, "write the machine-readable summary here");
   sub->add_option("--csv", a->csv, "criteria of one channel of this CSV file instead of a run")
       ->check(CLI::ExistingFile);
@@ -143,8 +155,11 @@ const RegisterCommand reg([](CLI::App& app) {
     if (set.decks.empty()) fail(a->deck + ": no data deck", 2);
     const RunResult r = simulate(set.decks.front());
     InjuryOptions o;
-    o.basis = a->basis == "print" ? InjuryBasis::PrintPoints : InjuryBasis::Steps;
-    o.severity_from_resultant = a->severity == "resultant";
+    o.basis = a->basis == "print" || a->as_1971 ? InjuryBasis::PrintPoints : InjuryBasis::Steps;
+    o.severity_from_resultant = a->severity == "resultant" && !a->as_1971;
+    o.head_pitch = a->head_pitch == "euler" ? HeadPitch::EulerAngle : HeadPitch::BodyAxis;
+    o.crossing = a->crossing == "1971" || a->as_1971 ? injury::Crossing::Report1971
+                                                     : injury::Crossing::Linear;
     InjuryReport rep;
     try {
       rep = evaluate_injury(r, o);

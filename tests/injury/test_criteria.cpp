@@ -270,3 +270,39 @@ TEST(Excursions, MagnitudeBelowAndRecordEnds) {
   EXPECT_NEAR(b[0].end, 0.010 + 0.010 * 15.0 / 40.0, 1e-15);
   EXPECT_DOUBLE_EQ(b[0].peak, -75.0);
 }
+
+TEST(Excursions, StartAsThe1971ExcesComputedIt) {
+  // -40 -> 300 -> 50 over 5 ms steps against 100 in magnitude. Linear crossing: 5 ms x 140/340;
+  // the 1971 arithmetic (tol - |x[k-1]|) / |x[k] - x[k-1]|: 5 ms x 60/340. Ends agree.
+  const Series s = make({0.0, 0.005, 0.010}, {-40.0, 300.0, 50.0});
+  const auto lin = excursions(s, 100.0, ExceedMode::Magnitude);
+  const auto old = excursions(s, 100.0, ExceedMode::Magnitude, Crossing::Report1971);
+  ASSERT_EQ(lin.size(), 1u);
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_NEAR(lin[0].start, 0.005 * 140.0 / 340.0, 1e-15);
+  EXPECT_NEAR(old[0].start, 0.005 * 60.0 / 340.0, 1e-15);
+  EXPECT_NEAR(lin[0].end, 0.005 + 0.005 * 200.0 / 250.0, 1e-15);
+  EXPECT_DOUBLE_EQ(old[0].end, lin[0].end);
+  // the mirror image gives the same times for the negative excursion
+  const Series m = make({0.0, 0.005, 0.010}, {40.0, -300.0, -50.0});
+  const auto mo = excursions(m, 100.0, ExceedMode::Magnitude, Crossing::Report1971);
+  ASSERT_EQ(mo.size(), 1u);
+  EXPECT_NEAR(mo[0].start, 0.005 * 60.0 / 340.0, 1e-15);
+  EXPECT_DOUBLE_EQ(mo[0].peak, -300.0);
+  // a preceding sample of the same sign: both are the linear crossing
+  const Series same = make({0.0, 0.005}, {40.0, 300.0});
+  EXPECT_NEAR(excursions(same, 100.0, ExceedMode::Magnitude, Crossing::Report1971)[0].start,
+              0.005 * 60.0 / 260.0, 1e-15);
+  // a jump from beyond -tol to beyond +tol: the 1971 start would fall before the step; kept at it
+  const Series jump = make({0.0, 0.005}, {-200.0, 300.0});
+  const auto j = excursions(jump, 100.0, ExceedMode::Magnitude, Crossing::Report1971);
+  ASSERT_EQ(j.size(), 2u);
+  const auto& pos = j[0].peak > 0 ? j[0] : j[1];
+  const auto& neg = j[0].peak > 0 ? j[1] : j[0];
+  EXPECT_DOUBLE_EQ(pos.start, 0.0);  // clamped to t[k-1] (the linear crossing: 0.003)
+  EXPECT_DOUBLE_EQ(neg.start, 0.0);  // the record begins beyond -tol
+  EXPECT_NEAR(neg.end, 0.005 * 100.0 / 500.0, 1e-15);
+  // Above and Below tests are unaffected
+  EXPECT_NEAR(excursions(s, 100.0, ExceedMode::Above, Crossing::Report1971)[0].start, lin[0].start,
+              1e-15);
+}

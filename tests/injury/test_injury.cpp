@@ -370,3 +370,39 @@ TEST(InjuryQuantities, SeverityIndexFromTheAnteriorPosteriorComponent) {
   EXPECT_DOUBLE_EQ(evaluate_injury(run, o).severity_index, 0.0);
   EXPECT_GT(evaluate_injury(run).severity_index, 200.0);
 }
+
+TEST(InjuryQuantities, HeadPitchIsTheEulerPitchAccelerationOrTheBodyAxisOne) {
+  // Euler pitch acceleration 3000 rad/s^2 at 20 ms (10-30 ms); about j2 2400 rad/s^2 (as when the
+  // head also yaws and rolls). Tolerance 2000 rad/s^2 = 114591.6 deg/s^2 in magnitude.
+  RunResult run = test_run();
+  for (auto& s : run.steps) {
+    s.head_angle_accelerations = Vec3(0.0, tri(s.time, 0.010, 0.020, 0.030, 3000.0), 0.0);
+    s.head_angular_acceleration_b = Vec3(0.0, tri(s.time, 0.010, 0.020, 0.030, 2400.0), 0.0);
+  }
+  InjuryOptions o;
+  const InjuryReport er = evaluate_injury(run, o);
+  const ToleranceCheck* euler = find(er, "HEAD PITCH ACCELERATION");
+  ASSERT_NE(euler, nullptr);
+  ASSERT_EQ(euler->excursions.size(), 1u);
+  EXPECT_NEAR(euler->excursions[0].peak, 3000.0 / kDegree, 1e-6);
+  // beyond 2000 for the middle third of the triangle: 0.010 s x (1 - 2000/3000) x 2
+  EXPECT_NEAR(euler->excursions[0].duration(), 0.020 / 3.0, 1e-12);
+  o.head_pitch = HeadPitch::BodyAxis;
+  const InjuryReport br = evaluate_injury(run, o);
+  const ToleranceCheck* body = find(br, "HEAD PITCH ACCELERATION");
+  ASSERT_NE(body, nullptr);
+  ASSERT_EQ(body->excursions.size(), 1u);
+  EXPECT_NEAR(body->excursions[0].peak, 2400.0 / kDegree, 1e-6);
+  EXPECT_NEAR(body->excursions[0].duration(), 0.020 * (1.0 - 2000.0 / 2400.0), 1e-12);
+  // the modern page's rotational peak is the resultant of the body-axis one
+  o.head_cfc = 0;
+  bool found = false;
+  for (const auto& c : evaluate_injury(run, o).modern)
+    if (c.name == "HEAD ANGULAR ACCEL PEAK") {
+      found = true;
+      EXPECT_NEAR(c.value, 2400.0, 1e-9);
+      EXPECT_NEAR(c.t1, 0.020, 1e-12);
+      EXPECT_EQ(c.unit, "RAD/SEC**2");
+    }
+  EXPECT_TRUE(found);
+}

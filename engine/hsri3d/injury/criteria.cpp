@@ -310,8 +310,9 @@ double clip_cumulative(const Series& a, double D) {
 }
 
 namespace {
-std::vector<Excursion> above(const std::vector<double>& t, const std::vector<double>& x,
-                             double tol) {
+// report_start: the start of a magnitude excursion as the 1971 EXCES computed it (criteria.h).
+std::vector<Excursion> above(const std::vector<double>& t, const std::vector<double>& x, double tol,
+                             bool report_start = false) {
   std::vector<Excursion> out;
   const std::size_t n = t.size();
   std::size_t k = 0;
@@ -321,7 +322,14 @@ std::vector<Excursion> above(const std::vector<double>& t, const std::vector<dou
       continue;
     }
     Excursion e;
-    e.start = k == 0 ? t[0] : t[k - 1] + (t[k] - t[k - 1]) * (tol - x[k - 1]) / (x[k] - x[k - 1]);
+    if (k == 0)
+      e.start = t[0];
+    else if (report_start)
+      e.start = std::clamp(
+          t[k - 1] + (t[k] - t[k - 1]) * (tol - std::abs(x[k - 1])) / std::abs(x[k] - x[k - 1]),
+          t[k - 1], t[k]);
+    else
+      e.start = t[k - 1] + (t[k] - t[k - 1]) * (tol - x[k - 1]) / (x[k] - x[k - 1]);
     e.peak = x[k];
     e.t_peak = t[k];
     std::size_t j = k;
@@ -339,26 +347,27 @@ std::vector<Excursion> above(const std::vector<double>& t, const std::vector<dou
   return out;
 }
 
-std::vector<Excursion> below(const std::vector<double>& t, const std::vector<double>& x,
-                             double tol) {
+std::vector<Excursion> below(const std::vector<double>& t, const std::vector<double>& x, double tol,
+                             bool report_start = false) {
   std::vector<double> neg(x.size());
   for (std::size_t k = 0; k < x.size(); ++k) neg[k] = -x[k];
-  std::vector<Excursion> out = above(t, neg, -tol);
+  std::vector<Excursion> out = above(t, neg, -tol, report_start);
   for (auto& e : out) e.peak = -e.peak;
   return out;
 }
 }  // namespace
 
-std::vector<Excursion> excursions(const Series& s, double tol, ExceedMode mode) {
+std::vector<Excursion> excursions(const Series& s, double tol, ExceedMode mode, Crossing crossing) {
   check_series(s, "tolerance check");
+  const bool report_start = crossing == Crossing::Report1971;
   switch (mode) {
     case ExceedMode::Above:
       return above(s.t, s.x, tol);
     case ExceedMode::Below:
       return below(s.t, s.x, tol);
     case ExceedMode::Magnitude: {
-      std::vector<Excursion> out = above(s.t, s.x, std::abs(tol));
-      std::vector<Excursion> neg = below(s.t, s.x, -std::abs(tol));
+      std::vector<Excursion> out = above(s.t, s.x, std::abs(tol), report_start);
+      std::vector<Excursion> neg = below(s.t, s.x, -std::abs(tol), report_start);
       out.insert(out.end(), neg.begin(), neg.end());
       std::stable_sort(out.begin(), out.end(),
                        [](const Excursion& l, const Excursion& r) { return l.start < r.start; });

@@ -49,7 +49,13 @@ double clip_cumulative(const Series& a, double duration);
 // with start and end at the linearly interpolated crossing (the first or last sample time when the
 // record begins or ends beyond the tolerance), peak the sample farthest beyond (its signed value;
 // the first such sample on ties) and its time. Sorted by start time.
+//
+// Crossing::Report1971 reproduces the start of a Magnitude excursion as the 1971 EXCES computed
+// it (found from Table 15 page 4, docs/injury.md): t[k-1] + h (tol - |x[k-1]|) / |x[k] - x[k-1]|,
+// which differs from the linear crossing only when x changes sign across the start (then it is
+// earlier); kept within [t[k-1], t[k]]. Ends, and Above and Below tests, are the same in both.
 enum class ExceedMode { Above, Below, Magnitude };
+enum class Crossing { Linear, Report1971 };
 struct Excursion {
   double peak = 0.0;
   double t_peak = 0.0;  // s
@@ -57,7 +63,8 @@ struct Excursion {
   double end = 0.0;     // s
   double duration() const { return end - start; }
 };
-std::vector<Excursion> excursions(const Series& x, double tol, ExceedMode mode);
+std::vector<Excursion> excursions(const Series& x, double tol, ExceedMode mode,
+                                  Crossing crossing = Crossing::Linear);
 
 // Largest |x| and its time (first on ties); {0, 0} for an empty series.
 struct Peak {

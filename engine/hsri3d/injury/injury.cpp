@@ -207,6 +207,7 @@ StepSample sample_from_print_point(const Model& model, const PrintPoint& p) {
   s.head_acceleration_b = rotation_from_euler(head.angles) * head.acceleration;
   s.chest_acceleration_b = rotation_from_euler(torso.angles) * torso.acceleration;
   s.head_angular_acceleration_b = head.angular_acceleration_b;
+  s.head_angle_accelerations = head.angle_accelerations;
   for (const auto& i : p.interactions)
     if (i.ellipsoid >= 1 && i.ellipsoid <= kMaxEllipsoids)
       s.ellipsoid_force[i.ellipsoid - 1] += i.force;
@@ -275,7 +276,7 @@ InjuryReport evaluate_injury(const RunResult& run, const InjuryOptions& opt) {
     c.mode = mode;
     c.weighting = wc;
     c.peak = injury::peak_magnitude(x);
-    c.excursions = injury::excursions(x, t, mode);
+    c.excursions = injury::excursions(x, t, mode, opt.crossing);
     r.checks.push_back(std::move(c));
   };
 
@@ -319,10 +320,17 @@ InjuryReport evaluate_injury(const RunResult& run, const InjuryOptions& opt) {
         r.checks.push_back(std::move(c));
       }
 
-    // 4. Head pitch angular acceleration, compared in deg/s^2 as the report (DONTOL).
+    // 4. Head pitch acceleration, compared in deg/s^2 as the report (DONTOL): the second
+    // derivative of the head's pitch angle (the report's), or about the head's j2 axis.
+    const bool euler_pitch = opt.head_pitch == HeadPitch::EulerAngle;
     add("HEAD PITCH ACCELERATION", "DEG/SEC**2",
         scalar(
-            s, [&](const StepSample& p) { return p.head_angular_acceleration_b.y() * kRadToDeg; },
+            s,
+            [&](const StepSample& p) {
+              return (euler_pitch ? p.head_angle_accelerations.y()
+                                  : p.head_angular_acceleration_b.y()) *
+                     kRadToDeg;
+            },
             rc, step),
         tol.pitch_concussion * kRadToDeg, ExceedMode::Magnitude, 12);
     // 5. Head lateral acceleration (SPY's YHPP), head j2 component.
@@ -423,6 +431,15 @@ InjuryReport evaluate_injury(const RunResult& run, const InjuryOptions& opt) {
         {fmt::format("CHEST {} MS CUMULATIVE", dms),
          fmt::format("highest level exceeded for a total of {} ms; {}", dms, chestdef), "G",
          injury::clip_cumulative(chest, D), 0, 0, opt.chest_cfc});
+    // Rotational: the resultant of the head angular acceleration (not the Euler pitch
+    // acceleration of page 4), the quantity that rotational brain-injury criteria use.
+    const Series head_alpha = resultant(
+        fine, [](const StepSample& p) { return p.head_angular_acceleration_b; }, 1.0, opt.head_cfc,
+        step);
+    const injury::Peak ap = injury::peak_magnitude(head_alpha);
+    r.modern.push_back({"HEAD ANGULAR ACCEL PEAK",
+                        "max |alpha|, alpha = head angular acceleration (resultant), " + hc,
+                        "RAD/SEC**2", ap.value, ap.time, ap.time, opt.head_cfc});
     const std::string bc = opt.belt_cfc ? fmt::format("CFC {}", opt.belt_cfc) : "unfiltered";
     for (int b = 0; b < kBeltSegments; ++b) {
       if (!m.belts[b].used) continue;
@@ -603,12 +620,16 @@ void page_exceedances(PageWriter& pw, const InjuryReport& r) {
       ++lines;
     }
   if (lines == 0) o << " NO QUANTITY EXCEEDED ITS TOLERANCE.\n";
-  o << fmt::format(
-      "\n NOTE: {} SAMPLES ({}); START AND END INTERPOLATED LINEARLY TO THE CROSSING OF THE "
-      "TOLERANCE; TIMES IN SEC.\n",
-      r.samples,
-      r.basis == InjuryBasis::Steps ? "EVERY INTEGRATION STEP"
-                                    : "PRINT POINTS, AS THE 1971 PROGRAM");
+  o << fmt::format("\n NOTE: {} SAMPLES ({}); {}; TIMES IN SEC.\n", r.samples,
+                   r.basis == InjuryBasis::Steps ? "EVERY INTEGRATION STEP"
+                                                 : "PRINT POINTS, AS THE 1971 PROGRAM",
+                   r.options.crossing == injury::Crossing::Linear
+                       ? "START AND END INTERPOLATED LINEARLY TO THE CROSSING OF THE TOLERANCE"
+                       : "START AND END AS THE 1971 EXCES COMPUTED THEM");
+  o << fmt::format(" NOTE: HEAD PITCH ACCELERATION IS {}.\n",
+                   r.options.head_pitch == HeadPitch::EulerAngle
+                       ? "THE SECOND DERIVATIVE OF THE HEAD PITCH ANGLE (AS THE REPORT)"
+                       : "THE HEAD ANGULAR ACCELERATION ABOUT ITS LATERAL AXIS J2");
   o << fmt::format(
       " NOTE: ACCELERATIONS ARE KINEMATIC (GRAVITY NOT INCLUDED), IN SEGMENT COMPONENTS; {}; "
       "SEVERITY "
@@ -682,6 +703,12 @@ nlohmann::json injury_to_json(const InjuryReport& r) {
       {"definition", r.options.severity_from_resultant
                          ? "integral of a^2.5 dt, a = head resultant (g)"
                          : "integral of |a|^2.5 dt, a = head A-P component (g)"}};
+  j["head_pitch_acceleration"] = r.options.head_pitch == HeadPitch::EulerAngle
+                                     ? "second derivative of the head pitch angle (report)"
+                                     : "head angular acceleration about its lateral axis j2";
+  j["excursion_start"] = r.options.crossing == injury::Crossing::Linear
+                             ? "linear crossing of the tolerance"
+                             : "1971 EXCES arithmetic (tol - |x[k-1]|) / |x[k] - x[k-1]|";
   json checks = json::array();
   for (const auto& c : r.checks) {
     json e = json::array();

@@ -56,6 +56,12 @@ enum class InjuryBasis {
   PrintPoints  // the print points only, as the 1971 program (EXCES on its print-page storage)
 };
 
+// Which angular acceleration page 4's HEAD PITCH ACCELERATION is.
+enum class HeadPitch {
+  EulerAngle,  // second derivative of the head's pitch angle theta_2 (the report's; default)
+  BodyAxis     // head angular acceleration about its own lateral axis j2
+};
+
 struct InjuryOptions {
   // Samples of the report's quantities (page 4). Steps falls back to PrintPoints when the run
   // recorded no steps.
@@ -63,6 +69,12 @@ struct InjuryOptions {
   // Severity index of the head resultant acceleration (true) or, as the 1971 program's STASH
   // accumulated it from SPX's XHPP, of the head anterior-posterior component (false).
   bool severity_from_resultant = true;
+  // Page 4's head pitch acceleration: the report's page 4 prints the head's Euler pitch
+  // acceleration (its three lines agree with it to 0.01-0.2 %, docs/injury.md).
+  HeadPitch head_pitch = HeadPitch::EulerAngle;
+  // Start of a magnitude excursion: the linear crossing, or the 1971 EXCES arithmetic that the
+  // report's page 4 shows (criteria.h).
+  injury::Crossing crossing = injury::Crossing::Linear;
   // CFC applied to the channels of the report's quantities before the tolerance checks; 0: none
   // (the 1971 program filtered nothing).
   int report_cfc = 0;

@@ -256,6 +256,7 @@ StepSample OccupantDynamics::step_sample() const {
   const SegmentFrame& hf = body.frame(Segment::Head);
   s.head_angular_acceleration_b =
       hf.euler.E * ev.zdd.segment<3>(angle_index(Segment::Head)) + hf.alpha_bias;
+  s.head_angle_accelerations = ev.zdd.segment<3>(angle_index(Segment::Head));
   s.ellipsoid_force = ev.contacts.ellipsoid_force;
   const int chest_ellipsoid = model_.designations.chest;
   s.chest_force = (chest_ellipsoid >= 1 && chest_ellipsoid <= kMaxEllipsoids)

@@ -90,7 +90,10 @@ struct StepSample {
   Vec3 head_acceleration_b = Vec3::Zero();          // head components (i2 A-P, j2 lateral, k2 S-I)
   Vec3 chest_acceleration_b = Vec3::Zero();         // torso c.g. in torso components (SPX/SPY)
   Vec3 head_angular_acceleration_b = Vec3::Zero();  // rad/s^2, head components
-  double chest_force = 0.0;                         // force on the K-card chest ellipsoid, lb
+  // Second derivatives of the head's inertial Euler angles (yaw, pitch, roll), rad/s^2: page 4's
+  // HEAD PITCH ACCELERATION is the pitch one (docs/injury.md).
+  Vec3 head_angle_accelerations = Vec3::Zero();
+  double chest_force = 0.0;                              // force on the K-card chest ellipsoid, lb
   std::array<double, kMaxEllipsoids> ellipsoid_force{};  // total contact force on each, lb
   std::array<double, kBeltSegments> belt_force{};
   std::array<Vec3, 2> relative_angles{Vec3::Zero(), Vec3::Zero()};  // neck, hip
