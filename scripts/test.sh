@@ -5,8 +5,12 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-dependencies.sh" --tests
 "$root/scripts/check-format.sh"
 jobs="$(nproc)"
+phase() { echo "== $1 (${SECONDS} s since the start)"; }
+phase "normal build"
 "$root/scripts/build.sh" "$root/build"
+phase "normal tests"
 ctest --test-dir "$root/build" --output-on-failure -j"$jobs"
+phase "sanitizer build"
 # The sanitizer build: unoptimized, without debug information to save build time (reports then
 # name functions, not lines; rebuild with -g to get lines).
 "$root/scripts/build.sh" "$root/build-sanitize" -DHSRI3D_SANITIZE=ON -DHSRI3D_BENCH=OFF \
@@ -14,3 +18,4 @@ ctest --test-dir "$root/build" --output-on-failure -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions="$root/tests/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build-sanitize" --output-on-failure -j"$jobs"
+phase "done"

@@ -28,6 +28,33 @@ TEST(ReferenceTables, OneTableForEachCsvWithItsColumnsInOrder) {
   EXPECT_EQ(find_reference_table("slips"), nullptr);
 }
 
+TEST(ReferenceTables, EveryColumnNamesItsPrintedUnit) {
+  auto unit = [](const std::string& table, const std::string& column) {
+    for (const auto& c : find_reference_table(table)->columns)
+      if (c.name == column) return c.unit;
+    return std::string("(no column)");
+  };
+  for (const auto& t : reference_tables())
+    for (const auto& c : t.columns) EXPECT_FALSE(c.unit.empty()) << t.name << " " << c.name;
+  EXPECT_EQ(unit("torso_linear", "time"), "s");
+  EXPECT_EQ(unit("torso_linear", "x_disp"), "in");
+  EXPECT_EQ(unit("torso_linear", "z_vel"), "in/s");
+  EXPECT_EQ(unit("vehicle_linear", "x_accel_g"), "g");
+  EXPECT_EQ(unit("torso_angular", "pitch"), "deg");
+  EXPECT_EQ(unit("torso_angular", "roll_vel"), "deg/s");
+  EXPECT_EQ(unit("vehicle_angular", "yaw_accel"), "deg/s^2");
+  EXPECT_EQ(unit("belt_loads", "sum_lap"), "lb");
+  EXPECT_EQ(unit("belt_angles", "rl_z"), "deg");
+  EXPECT_EQ(unit("joint_torques", "st_neck_pitch"), "in lb");
+  EXPECT_EQ(unit("relative_angles", "legs_pitch"), "deg");
+  EXPECT_EQ(unit("relative_angles", "hip_x"), "in");
+  EXPECT_EQ(unit("contacts", "knee_cushion_force"), "lb");
+  EXPECT_EQ(unit("contacts", "knee_cushion_defl"), "in");
+  EXPECT_EQ(unit("contacts", "knee_cushion_rate"), "in/s");
+  EXPECT_EQ(unit("contacts", "hip_cushion_y"), "in");
+  EXPECT_EQ(unit("kinetic_energy", "tot_all"), "in lb");
+}
+
 PrintPoint point() {
   PrintPoint p;
   p.time = 0.085;

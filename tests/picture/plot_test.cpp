@@ -99,6 +99,10 @@ TEST(Plots, ReferenceCsvOfTheReport) {
   ASSERT_EQ(x->series.size(), 2u);
   EXPECT_TRUE(x->series[1].reference);
   EXPECT_DOUBLE_EQ(x->series[1].v[0], 19.40);
+  EXPECT_EQ(x->unit, "in");  // the column's printed unit labels the axis
+  const Chart* lap = find(charts, "reference-belt-loads-left-lap");
+  ASSERT_NE(lap, nullptr);
+  EXPECT_EQ(lap->unit, "lb");
 
   const std::string bad = testing::TempDir() + "/bad.csv";
   std::ofstream(bad) << "time,x\n0.0,1.0\n0.005,abc\n";

@@ -17,7 +17,7 @@ const SegmentKinematics& segment(const PrintPoint& p, Segment s) {
 }  // namespace
 
 Column time_column() {
-  return {"time", [](const PrintPoint& p) { return p.time; }, NumberFormat::fixed(4)};
+  return {"time", [](const PrintPoint& p) { return p.time; }, NumberFormat::fixed(4), "s"};
 }
 
 // Tables 10 and 11 page 1 print, for each axis, displacement, velocity and acceleration.
@@ -26,12 +26,12 @@ std::vector<Column> vehicle_linear_columns() {
   for (int a = 0; a < 3; ++a) {
     const std::string n = kAxisNames[a];
     c.push_back({n + "_disp", [a](const PrintPoint& p) { return p.vehicle.displacement[a]; },
-                 NumberFormat::fixed(2)});
+                 NumberFormat::fixed(2), "in"});
     c.push_back({n + "_vel", [a](const PrintPoint& p) { return p.vehicle.velocity[a]; },
-                 NumberFormat::fixed(2)});
+                 NumberFormat::fixed(2), "in/s"});
     c.push_back({n + "_accel_g",
                  [a](const PrintPoint& p) { return p.vehicle.acceleration[a] / kStandardGravity; },
-                 NumberFormat::exponent(4)});
+                 NumberFormat::exponent(4), "g"});
   }
   return c;
 }
@@ -41,13 +41,13 @@ std::vector<Column> segment_linear_columns(Segment s) {
   for (int a = 0; a < 3; ++a) {
     const std::string n = kAxisNames[a];
     c.push_back({n + "_disp", [a, s](const PrintPoint& p) { return segment(p, s).position_v[a]; },
-                 NumberFormat::fixed(2)});
+                 NumberFormat::fixed(2), "in"});
     c.push_back({n + "_vel", [a, s](const PrintPoint& p) { return segment(p, s).velocity[a]; },
-                 NumberFormat::fixed(2)});
+                 NumberFormat::fixed(2), "in/s"});
     c.push_back(
         {n + "_accel_g",
          [a, s](const PrintPoint& p) { return segment(p, s).acceleration[a] / kStandardGravity; },
-         NumberFormat::exponent(4)});
+         NumberFormat::exponent(4), "g"});
   }
   return c;
 }
@@ -57,13 +57,13 @@ std::vector<Column> vehicle_angular_columns() {
   for (int a = 0; a < 3; ++a) {
     const std::string n = kAngleNames[a];
     c.push_back({n, [a](const PrintPoint& p) { return p.vehicle.displacement[3 + a] * kToDegrees; },
-                 NumberFormat::fixed(2)});
+                 NumberFormat::fixed(2), "deg"});
     c.push_back({n + "_vel",
                  [a](const PrintPoint& p) { return p.vehicle.velocity[3 + a] * kToDegrees; },
-                 NumberFormat::fixed(2)});
+                 NumberFormat::fixed(2), "deg/s"});
     c.push_back({n + "_accel",
                  [a](const PrintPoint& p) { return p.vehicle.acceleration[3 + a] * kToDegrees; },
-                 NumberFormat::exponent(4)});
+                 NumberFormat::exponent(4), "deg/s^2"});
   }
   return c;
 }
@@ -73,14 +73,14 @@ std::vector<Column> segment_angular_columns(Segment s) {
   for (int a = 0; a < 3; ++a) {
     const std::string n = kAngleNames[a];
     c.push_back({n, [a, s](const PrintPoint& p) { return segment(p, s).angles[a] * kToDegrees; },
-                 NumberFormat::fixed(2)});
+                 NumberFormat::fixed(2), "deg"});
     c.push_back({n + "_vel",
                  [a, s](const PrintPoint& p) { return segment(p, s).angle_rates[a] * kToDegrees; },
-                 NumberFormat::fixed(2)});
+                 NumberFormat::fixed(2), "deg/s"});
     c.push_back(
         {n + "_accel",
          [a, s](const PrintPoint& p) { return segment(p, s).angle_accelerations[a] * kToDegrees; },
-         NumberFormat::exponent(4)});
+         NumberFormat::exponent(4), "deg/s^2"});
   }
   return c;
 }
@@ -89,13 +89,13 @@ std::vector<Column> belt_load_columns() {
   const char* const names[4] = {"left_shoulder", "right_shoulder", "left_lap", "right_lap"};
   std::vector<Column> c;
   for (int b = 0; b < kBeltSegments; ++b)
-    c.push_back(
-        {names[b], [b](const PrintPoint& p) { return p.belts[b].force; }, NumberFormat::fixed(1)});
+    c.push_back({names[b], [b](const PrintPoint& p) { return p.belts[b].force; },
+                 NumberFormat::fixed(1), "lb"});
   c.push_back({"sum_shoulder",
                [](const PrintPoint& p) { return p.belts[0].force + p.belts[1].force; },
-               NumberFormat::fixed(1)});
+               NumberFormat::fixed(1), "lb"});
   c.push_back({"sum_lap", [](const PrintPoint& p) { return p.belts[2].force + p.belts[3].force; },
-               NumberFormat::fixed(1)});
+               NumberFormat::fixed(1), "lb"});
   return c;
 }
 
@@ -107,7 +107,7 @@ std::vector<Column> belt_angle_columns() {
       c.push_back(
           {std::string(prefixes[b]) + "_" + kAxisNames[a],
            [b, a](const PrintPoint& p) { return p.belts[b].direction_angles[a] * kToDegrees; },
-           NumberFormat::fixed(1)});
+           NumberFormat::fixed(1), "deg"});
   return c;
 }
 
@@ -122,7 +122,7 @@ std::vector<Column> joint_moment_columns() {
                        return kind == 0 ? p.joints[j].elastic_moment[a]
                                         : p.joints[j].stop_moment[a];
                      },
-                     NumberFormat::fixed(1)});
+                     NumberFormat::fixed(1), "in lb"});
   return c;
 }
 
@@ -134,10 +134,11 @@ std::vector<Column> relative_angle_columns() {
       c.push_back(
           {std::string(segments[j]) + "_" + kAngleNames[a],
            [j, a](const PrintPoint& p) { return p.joints[j].relative_angles[a] * kToDegrees; },
-           NumberFormat::fixed(1)});
+           NumberFormat::fixed(1), "deg"});
   for (int a = 0; a < 3; ++a)
     c.push_back({std::string("hip_") + kAxisNames[a],
-                 [a](const PrintPoint& p) { return p.hip_position_v[a]; }, NumberFormat::fixed(2)});
+                 [a](const PrintPoint& p) { return p.hip_position_v[a]; }, NumberFormat::fixed(2),
+                 "in"});
   return c;
 }
 
@@ -156,11 +157,11 @@ std::vector<Column> interaction_columns(int ellipsoid, int contact, const std::s
     };
   };
   return {
-      {prefix + "_force", field(&InteractionState::force), NumberFormat::fixed(0)},
-      {prefix + "_defl", field(&InteractionState::deflection), NumberFormat::fixed(2)},
-      {prefix + "_rate", field(&InteractionState::rate), NumberFormat::fixed(0)},
-      {prefix + "_x", field(&InteractionState::impact_x), NumberFormat::fixed(1)},
-      {prefix + "_y", field(&InteractionState::impact_y), NumberFormat::fixed(1)},
+      {prefix + "_force", field(&InteractionState::force), NumberFormat::fixed(0), "lb"},
+      {prefix + "_defl", field(&InteractionState::deflection), NumberFormat::fixed(2), "in"},
+      {prefix + "_rate", field(&InteractionState::rate), NumberFormat::fixed(0), "in/s"},
+      {prefix + "_x", field(&InteractionState::impact_x), NumberFormat::fixed(1), "in"},
+      {prefix + "_y", field(&InteractionState::impact_y), NumberFormat::fixed(1), "in"},
   };
 }
 
@@ -180,7 +181,7 @@ std::vector<Column> kinetic_energy_columns() {
                      }
                      return sum;
                    },
-                   NumberFormat::fixed(0)});
+                   NumberFormat::fixed(0), "in lb"});
   }
   return c;
 }

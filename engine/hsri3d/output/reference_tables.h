@@ -22,6 +22,7 @@ struct Column {
   std::string name;                                // CSV header name
   std::function<double(const PrintPoint&)> value;  // printed units, unrounded
   NumberFormat format;                             // as printed
+  std::string unit;                                // of the printed value: "in", "deg/s", "g", ...
 
   std::string printed(const PrintPoint& p, ExponentSign sign = ExponentSign::Report) const {
     return format.format(value(p), sign);

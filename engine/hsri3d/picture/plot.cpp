@@ -137,7 +137,7 @@ std::vector<Chart> reference_charts(const RunResult& run, const std::string& dir
       ch.group = table.name;
       ch.id = slug("reference " + table.name + " " + col.name);
       ch.title = upper(table.name + ": " + col.name);
-      ch.unit = "printed units";
+      ch.unit = col.unit;
       ch.run_title = run.model.title;
       Series computed{"this run", {}, {}, false};
       for (const auto& p : run.points) {
