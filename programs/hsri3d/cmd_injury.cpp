@@ -14,6 +14,7 @@
 #include "command.h"
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/injury/injury.h"
+#include "hsri3d/output/results_csv.h"
 #include "hsri3d/simulation/simulate.h"
 
 namespace hsri3d::cli {
@@ -79,10 +80,11 @@ void channel_criteria(const InjuryArgs& a) {
     std::cerr << "hsri3d: note: CFC " << a.cfc << " is not one of 60, 180, 600, 1000\n";
   const injury::Series f = injury::filter_series(s, a.cfc);
   if (!a.filtered.empty()) {
-    std::ofstream out(a.filtered);
-    out << "t," << a.column << "_cfc" << a.cfc << "\n";
+    // written whole or not at all (a failed write never leaves half a file over a good one)
+    std::string text = "t," + a.column + "_cfc" + std::to_string(a.cfc) + "\n";
     for (std::size_t k = 0; k < f.size(); ++k)
-      out << fmt::format("{:.9g},{:.12g}\n", f.t[k], f.x[k]);
+      text += fmt::format("{:.9g},{:.12g}\n", f.t[k], f.x[k]);
+    write_file_atomically(a.filtered, text);
   }
   std::cout << fmt::format("channel \"{}\" of {} x {} (taken as g), {}, {} samples\n", a.column,
                            a.csv, a.scale,
@@ -170,8 +172,7 @@ const RegisterCommand reg([](CLI::App& app) {
     PageWriter pw(std::cout, r.model.title, "");
     write_injury_pages(pw, r, rep);
     if (!a->json.empty()) {
-      std::ofstream out(a->json);
-      out << injury_to_json(rep).dump(2) << '\n';
+      write_file_atomically(a->json, injury_to_json(rep).dump(2) + "\n");
     }
   });
 });

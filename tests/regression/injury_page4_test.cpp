@@ -176,6 +176,35 @@ TEST(InjuryPage4, TheInjuryProgramAsThe1971Program) {
   EXPECT_NE(out.find("--crossing: 1972 not in {linear,1971}"), std::string::npos) << out;
 }
 
+TEST(InjuryProgram, CriteriaOfOneCsvChannel) {
+  // A 100 g square pulse of 5 ms (jumps as repeated times): HIC15 = HIC36 = SI = 0.005 x 100^2.5
+  // = 500 g^2.5 s, both clips 100 g.
+  if (!std::filesystem::exists(HSRI3D_BINARY)) GTEST_SKIP() << "the hsri3d program is not built";
+  const std::filesystem::path dir = std::filesystem::path(HSRI3D_BINARY_DIR) / "injury_program";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "square.csv") << "t,a\n0,0\n0.005,0\n0.005,100\n0.010,100\n0.010,0\n0.02,0\n";
+  std::string out;
+  const std::string csv = (dir / "square.csv").string();
+  const std::string filtered = (dir / "square_cfc0.csv").string();
+  ASSERT_EQ(run_program("injury --csv " + csv + " --column a --filtered " + filtered, out), 0)
+      << out;
+  EXPECT_NE(out.find("HIC15 = 500.00 g^2.5 s, window 0.00500 to 0.01000 s"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find("severity index = 500.00 g^2.5 s"), std::string::npos) << out;
+  EXPECT_NE(out.find("3 ms clip = 100.000 g"), std::string::npos) << out;
+  std::ifstream f(filtered);
+  std::string header;
+  std::getline(f, header);
+  EXPECT_EQ(header, "t,a_cfc0");
+  // a column that is not there, and an output that cannot be written: a message, no file
+  EXPECT_EQ(run_program("injury --csv " + csv + " --column b", out), 2) << out;
+  EXPECT_NE(out.find("no column \"b\""), std::string::npos) << out;
+  const std::string nowhere = (dir / "missing-folder" / "x.csv").string();
+  EXPECT_NE(run_program("injury --csv " + csv + " --column a --filtered " + nowhere, out), 0);
+  EXPECT_NE(out.find("cannot write"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(nowhere));
+}
+
 TEST(InjuryPage4, CheckNamesTheLineCardAndFieldOfABadProbability) {
   if (!std::filesystem::exists(HSRI3D_BINARY)) GTEST_SKIP() << "the hsri3d program is not built";
   const std::filesystem::path dir = std::filesystem::path(HSRI3D_BINARY_DIR) / "injury_page4_check";
