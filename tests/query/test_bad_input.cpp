@@ -3,9 +3,7 @@
 // requests with unknown variables or intervals outside the run. Never a crash.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -13,6 +11,7 @@
 #include "hsri3d/output/results_json.h"
 #include "hsri3d/output/summary_file.h"
 #include "hsri3d/query/requests.h"
+#include "run_command.h"
 #include "sample_run.h"
 
 namespace hsri3d {
@@ -250,17 +249,7 @@ TEST(BadRequests, IntervalsOutsideTheRun) {
 
 // The program itself: exit code 2 and the message on stderr. Runs when the hsri3d program has
 // been built (the query test program links the query part only).
-int run_program(const std::string& args, std::string& output) {
-  std::string cmd = std::string(HSRI3D_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return -1;
-  char buf[4096];
-  output.clear();
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) output.append(buf, n);
-  int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::run_program;
 
 TEST(QueryProgram, AnswersAndRefusesWithExitCode2) {
   if (!fs::exists(HSRI3D_BINARY)) GTEST_SKIP() << "the hsri3d program is not built";

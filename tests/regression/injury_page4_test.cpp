@@ -2,10 +2,8 @@
 // side with the report's. docs/injury.md explains every line; this test holds the lines that the
 // report's definitions reproduce to their printed digits, and the evidence for those it cannot.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -16,6 +14,7 @@
 #include "hsri3d/injury/injury.h"
 #include "hsri3d/output/csv_cells.h"
 #include "hsri3d/simulation/simulate.h"
+#include "run_command.h"
 
 namespace hsri3d {
 namespace {
@@ -108,7 +107,7 @@ TEST(InjuryPage4, TheReportsHeadPitchIsTheEulerPitchAccelerationAndItsStartArith
 // 0.2421E+01 is a slip (slips.csv: an outlier between 8.551 at 0.060 and -5.812 at 0.070; the run
 // gives 9.42): the larger reading is used, which only weakens the bound below.
 double table11_resultant(double t) {
-  const CsvCells c = read_csv_cells(std::string(HSRI3D_REFERENCE_DIR) + "/torso_linear.csv");
+  static const CsvCells c = read_csv_cells(std::string(HSRI3D_REFERENCE_DIR) + "/torso_linear.csv");
   for (const auto& row : c.rows)
     if (std::abs(std::stod(row[0]) - t) < 1e-9) {
       const double x = std::stod(row[3]), y = std::stod(row[6]);
@@ -144,17 +143,7 @@ TEST(InjuryPage4, TheReportsChestLinesAreNotTorsoCgAccelerations) {
 }
 
 // The programs themselves (hsri3d injury, hsri3d check): exit code and output.
-int run_program(const std::string& args, std::string& output) {
-  const std::string cmd = std::string(HSRI3D_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return -1;
-  char buf[4096];
-  output.clear();
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) output.append(buf, n);
-  const int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::run_program;
 
 TEST(InjuryPage4, TheInjuryProgramAsThe1971Program) {
   if (!std::filesystem::exists(HSRI3D_BINARY)) GTEST_SKIP() << "the hsri3d program is not built";

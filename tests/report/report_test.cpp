@@ -5,13 +5,13 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 
 #include "picture/test_runs.h"
+#include "run_command.h"
 
 namespace hsri3d::report {
 namespace {
@@ -98,16 +98,6 @@ TEST(Report, SelfContainedHtml) {
   EXPECT_EQ(rest.find("https://"), std::string::npos);
 }
 
-std::string run_command(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  pclose(p);
-  return out;
-}
-
 TEST(Report, HeadlessChromiumDrawsChartsAndTheMotion) {
   if (!fs::exists("/usr/bin/chromium"))
     GTEST_SKIP() << "Chromium is not installed (/usr/bin/chromium; Debian: apt-get install "
@@ -128,7 +118,8 @@ TEST(Report, HeadlessChromiumDrawsChartsAndTheMotion) {
                           "/tests/report/chromium_check.mjs' '" + HSRI3D_SOURCE_DIR + "' '" +
                           html.string() + "' '" + shot.string() + "' '" +
                           (dir / "profile").string() + "' 2>&1";
-  const std::string out = run_command(cmd);
+  std::string out;
+  test::run_command(cmd, out);
   const auto line = out.substr(out.rfind('{', out.find("\"consoleErrors\"")));
   nlohmann::json r;
   ASSERT_NO_THROW(r = nlohmann::json::parse(line)) << out;
