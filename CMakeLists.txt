@@ -89,6 +89,8 @@ if(HSRI3D_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # A clone stands on its own: no tracked file may read the developers' ../shared library.
+  add_test(NAME standalone_clone COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-standalone.sh)
   # One test program per engine part: tests/<part>/*.cpp
   file(GLOB HSRI3D_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*)
   foreach(dir ${HSRI3D_TEST_DIRS})
@@ -107,7 +109,7 @@ if(HSRI3D_TESTS)
         endif()
         target_compile_definitions(test_${part} PRIVATE
           HSRI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-          HSRI3D_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference/a045"
+          HSRI3D_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/data/reference/a045"
           HSRI3D_BINARY="$<TARGET_FILE:hsri3d>"
           HSRI3D_BINARY_DIR="${CMAKE_BINARY_DIR}")
         gtest_discover_tests(test_${part} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)

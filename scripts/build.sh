@@ -10,7 +10,10 @@ if [[ -f "$root/web/package.json" ]]; then
 fi
 # Optimized without debug information by default (faster to build); arguments after the build
 # folder override (e.g. -DCMAKE_BUILD_TYPE=RelWithDebInfo).
-cmake -S "$root" -B "$dir" -G "Unix Makefiles" -DCMAKE_BUILD_TYPE=Release \
+# ccache, when the machine has it, makes rebuilds of unchanged files free.
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$root" -B "$dir" -G "Unix Makefiles" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
   -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" "$@" > "$dir.configure.log" 2>&1 \
   || { cat "$dir.configure.log"; exit 1; }
 cmake --build "$dir" -j"$(nproc)"

@@ -11,7 +11,7 @@ out="$root/out/a045"
 mkdir -p "$out"
 hsri3d="$root/build/hsri3d"
 deck="$root/examples/a045.deck"
-reference="$root/../shared/reference/a045"
+reference="$root/data/reference/a045"
 "$hsri3d" run "$deck" --output "$out" --recording 3 "$@"
 ref_args=()
 [[ -d "$reference" ]] && ref_args=(--reference "$reference")

@@ -82,7 +82,7 @@ const RegisterCommand reg([](CLI::App& app) {
   sub->add_option("-o,--output", args->output, "HTML file (default: DECK-stem.html)");
   sub->add_option("--deck-number", args->deck_number, "Which deck of the file (default 1)");
   sub->add_option("--reference", args->reference_dir,
-                  "Folder of printed values to overlay (e.g. ../shared/reference/a045)");
+                  "Folder of printed values to overlay (e.g. data/reference/a045)");
   sub->add_option("--bundle", args->bundle,
                   "Front-end bundle (default: web/dist/report.bundle.js)");
   sub->add_option("--plots", args->plots_dir, "Also write every chart as SVG and PNG here");

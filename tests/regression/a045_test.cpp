@@ -1,6 +1,6 @@
 // The report's sample run (test A-045, Tables 9-15) end to end: the deck as rebuilt in
 // examples/a045.deck, the report's integrators, and the printed tables of
-// ../shared/reference/a045 (scan slips excluded, slips.csv).
+// data/reference/a045 (scan slips excluded, slips.csv).
 #include <gtest/gtest.h>
 
 #include <cmath>

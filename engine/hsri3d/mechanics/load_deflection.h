@@ -5,7 +5,7 @@
 // slope D. Its memory (permanent set, saturation) changes only at established points
 // (commons ULP = established, ULT = trial).
 //
-// Rules where the report's text is thin (docs/mechanics.md, ../shared/reference/a045/NOTES.md):
+// Rules where the report's text is thin (docs/mechanics.md, data/reference/a045/NOTES.md):
 // - Negative force is clipped to zero WITHOUT adding the deflection to the permanent set
 //   (the literal rule is an option: it disables the k1 = 0.1 edge surfaces of the sample run).
 // - Saturation: the force is held at F_max while the deflection grows; unloading follows

@@ -1,6 +1,6 @@
 #pragma once
 // A small CSV as text cells: a header row, then rows with the same number of cells (the
-// reference tables of ../shared/reference and their slips.csv). Line ends may be CRLF; blank
+// reference tables of data/reference and their slips.csv). Line ends may be CRLF; blank
 // lines are skipped. The cells stay text: each reader parses them its own way (printed values
 // with their last digit, or plain numbers).
 

@@ -1,5 +1,5 @@
 #pragma once
-// Agreement of a run with the report's printed tables (../shared/reference/a045/*.csv): for every
+// Agreement of a run with the report's printed tables (data/reference/a045/*.csv): for every
 // printed value (the scan slips listed in slips.csv excluded), the difference between the value
 // the run prints and the value the report prints, in units of the report's last printed digit.
 

@@ -2,7 +2,7 @@
 // The columns of the report's printed tables (Tables 10-15 page 1) as functions of a print
 // point: the quantity in printed units (inches, degrees, pounds, seconds; linear accelerations
 // in g = 386.4 in/s^2) and the number format it is printed in. The printed pages
-// (printed_output) and the regression comparison against ../shared/reference/a045/*.csv both
+// (printed_output) and the regression comparison against data/reference/a045/*.csv both
 // use these definitions, so a page and a comparison can never disagree on a unit or a digit.
 //
 // One ReferenceTable per CSV of the reference folder, with the CSV's column names in its

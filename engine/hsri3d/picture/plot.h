@@ -2,7 +2,7 @@
 // Time-history plots like the report's Figures 20-39: one chart per channel group and unit
 // (vehicle, each segment, belts, joints, contacts, energy, injury channels), drawn with cairo as
 // SVG or PNG with axes, units and the run title; a reference curve (e.g. the report's printed
-// values, ../shared/reference/a045/*.csv) can be overlaid.
+// values, data/reference/a045/*.csv) can be overlaid.
 
 #include <string>
 #include <vector>
