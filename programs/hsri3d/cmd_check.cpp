@@ -29,7 +29,7 @@ const hsri3d::cli::RegisterCommand check_command([](CLI::App& app) {
     } catch (const hsri3d::DeckError& e) {
       hsri3d::cli::fail(std::string(e.what()) + "\n" + std::to_string(e.error_count()) +
                             " error(s); no deck of " + *deck + " can run",
-                        2);
+                        hsri3d::cli::kExitBadInput);
     }
   });
 });

@@ -38,17 +38,18 @@ const RegisterCommand reg([](CLI::App& app) {
       set = read_deck_file(a->deck);
     } catch (const DeckError& e) {
       for (const auto& d : e.diagnostics()) std::cerr << d.text() << '\n';
-      fail("bad deck; nothing compared", 2);
+      fail("bad deck; nothing compared", kExitBadInput);
     }
-    if (set.decks.empty()) fail(a->deck + ": no data deck", 2);
+    if (set.decks.empty()) fail(a->deck + ": no data deck", kExitBadInput);
     Model m = set.decks.front();
     if (a->starter >= 0) m.controls.starter = a->starter;
     if (a->predictor_corrector >= 0) m.controls.predictor_corrector = a->predictor_corrector;
     const RunResult r = simulate(m);
     const Agreement ag = compare_with_reference(r, a->reference);
     std::cout << agreement_markdown(ag);
+    end_if_stopped(r, a->deck);
     if (ag.share_within_one() < a->min_within_one || ag.share_within_five() < a->min_within_five)
-      fail("agreement below the required share", 4);
+      fail("agreement below the required share", kExitBelowGate);
   });
 });
 

@@ -41,7 +41,7 @@ std::vector<std::string> split(const std::string& line) {
 // One channel of a CSV file (header line first; lines starting with '#' skipped).
 injury::Series read_channel(const InjuryArgs& a) {
   std::ifstream in(a.csv);
-  if (!in) fail(a.csv + ": cannot read", 2);
+  if (!in) fail(a.csv + ": cannot read", kExitBadInput);
   std::string line;
   std::vector<std::string> head;
   int ct = -1, cx = -1;
@@ -57,8 +57,9 @@ injury::Series read_channel(const InjuryArgs& a) {
         if (head[i] == a.time_column) ct = static_cast<int>(i);
         if (head[i] == a.column) cx = static_cast<int>(i);
       }
-      if (ct < 0) fail(fmt::format("{}: no column \"{}\" (time, s)", a.csv, a.time_column), 2);
-      if (cx < 0) fail(fmt::format("{}: no column \"{}\"", a.csv, a.column), 2);
+      if (ct < 0)
+        fail(fmt::format("{}: no column \"{}\" (time, s)", a.csv, a.time_column), kExitBadInput);
+      if (cx < 0) fail(fmt::format("{}: no column \"{}\"", a.csv, a.column), kExitBadInput);
       continue;
     }
     try {
@@ -67,10 +68,10 @@ injury::Series read_channel(const InjuryArgs& a) {
     } catch (const std::exception&) {
       fail(fmt::format("{}:{}: expected numbers in columns \"{}\" and \"{}\"", a.csv, lineno,
                        a.time_column, a.column),
-           2);
+           kExitBadInput);
     }
   }
-  if (s.size() < 2) fail(a.csv + ": fewer than two samples", 2);
+  if (s.size() < 2) fail(a.csv + ": fewer than two samples", kExitBadInput);
   return s;
 }
 
@@ -142,19 +143,19 @@ const RegisterCommand reg([](CLI::App& app) {
   sub->add_option("--filtered", a->filtered, "write the filtered channel as CSV here");
   sub->callback([a] {
     if (!a->csv.empty()) {
-      if (a->column.empty()) fail("--csv needs --column", 2);
+      if (a->column.empty()) fail("--csv needs --column", kExitBadInput);
       channel_criteria(*a);
       return;
     }
-    if (a->deck.empty()) fail("give a DECK or --csv FILE --column NAME", 2);
+    if (a->deck.empty()) fail("give a DECK or --csv FILE --column NAME", kExitBadInput);
     DeckSet set;
     try {
       set = read_deck_file(a->deck);
     } catch (const DeckError& e) {
       for (const auto& d : e.diagnostics()) std::cerr << d.text() << '\n';
-      fail("bad deck; nothing run", 2);
+      fail("bad deck; nothing run", kExitBadInput);
     }
-    if (set.decks.empty()) fail(a->deck + ": no data deck", 2);
+    if (set.decks.empty()) fail(a->deck + ": no data deck", kExitBadInput);
     const RunResult r = simulate(set.decks.front());
     InjuryOptions o;
     o.basis = a->basis == "print" || a->as_1971 ? InjuryBasis::PrintPoints : InjuryBasis::Steps;
@@ -167,13 +168,14 @@ const RegisterCommand reg([](CLI::App& app) {
       rep = evaluate_injury(r, o);
     } catch (const InjuryInputError& e) {
       for (const auto& m : e.messages) std::cerr << a->deck << ": " << m << '\n';
-      fail("bad injury input", 2);
+      fail("bad injury input", kExitBadInput);
     }
     PageWriter pw(std::cout, r.model.title, "");
     write_injury_pages(pw, r, rep);
     if (!a->json.empty()) {
       write_file_atomically(a->json, injury_to_json(rep).dump(2) + "\n");
     }
+    end_if_stopped(r, a->deck);
   });
 });
 

@@ -71,7 +71,7 @@ void run(const PictureArgs& a, bool relative_given) {
   try {
     movie = read_movie_file(a.movie);
   } catch (const MovieFileError& e) {
-    fail(e.what(), 2);
+    fail(e.what(), kExitBadInput);
   }
   PictureSettings settings;
   try {
@@ -84,7 +84,7 @@ void run(const PictureArgs& a, bool relative_given) {
       settings = settings_from_options(a, relative_given);
     }
   } catch (const std::exception& e) {
-    fail(e.what(), 2);
+    fail(e.what(), kExitBadInput);
   }
   std::vector<FrameScene> scenes;
   for (const auto& f : movie.frames)
@@ -95,10 +95,10 @@ void run(const PictureArgs& a, bool relative_given) {
       set = read_deck_file(a.deck);
     } catch (const DeckError& e) {
       for (const auto& d : e.diagnostics()) std::cerr << d.text() << '\n';
-      fail(a.deck + ": the deck has errors", 2);
+      fail(a.deck + ": the deck has errors", kExitBadInput);
     }
     if (a.deck_number < 1 || a.deck_number > static_cast<int>(set.decks.size()))
-      fail(a.deck + ": no deck number " + std::to_string(a.deck_number), 2);
+      fail(a.deck + ": no deck number " + std::to_string(a.deck_number), kExitBadInput);
     for (size_t i = 0; i < scenes.size(); ++i)
       add_extras(scenes[i], set.decks[a.deck_number - 1], movie.frames[i]);
   }
@@ -130,7 +130,7 @@ void run(const PictureArgs& a, bool relative_given) {
     if (out.video) std::cerr << ", video " << *out.video;
     std::cerr << '\n';
   } catch (const std::exception& e) {
-    fail(e.what(), 2);
+    fail(e.what(), kExitBadInput);
   }
 }
 

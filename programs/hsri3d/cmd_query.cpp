@@ -35,7 +35,9 @@ struct QueryOptions {
   bool variables = false;
 };
 
-[[noreturn]] void bad(const std::string& message) { hsri3d::cli::fail(message, 2); }
+[[noreturn]] void bad(const std::string& message) {
+  hsri3d::cli::fail(message, hsri3d::cli::kExitBadInput);
+}
 
 double seconds(const std::string& option, const std::string& text) {
   if (text.empty()) return hsri3d::query::kWholeRun;

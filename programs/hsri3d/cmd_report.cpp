@@ -33,13 +33,13 @@ void run(const ReportArgs& a) {
     set = read_deck_file(a.deck);
   } catch (const DeckError& e) {
     for (const auto& d : e.diagnostics()) std::cerr << d.text() << '\n';
-    fail(a.deck + ": the deck has errors; no report was written", 2);
+    fail(a.deck + ": the deck has errors; no report was written", kExitBadInput);
   }
-  if (set.decks.empty()) fail(a.deck + ": no data deck (a deck ends with a Z card)", 2);
+  if (set.decks.empty()) fail(a.deck + ": no data deck (a deck ends with a Z card)", kExitBadInput);
   if (a.deck_number < 1 || a.deck_number > static_cast<int>(set.decks.size()))
     fail(a.deck + ": --deck-number " + std::to_string(a.deck_number) + " but the file has " +
              std::to_string(set.decks.size()) + " deck(s)",
-         2);
+         kExitBadInput);
   // Fail before the run when the bundle is missing.
   report::ReportOptions options;
   options.bundle_path = a.bundle;
@@ -49,10 +49,10 @@ void run(const ReportArgs& a) {
   try {
     report::load_web_bundle(a.bundle);
   } catch (const report::ReportError& e) {
-    fail(e.what(), 2);
+    fail(e.what(), kExitBadInput);
   }
   if (!a.reference_dir.empty() && !fs::is_directory(a.reference_dir))
-    fail("--reference " + a.reference_dir + ": not a folder", 2);
+    fail("--reference " + a.reference_dir + ": not a folder", kExitBadInput);
   const RunResult result = simulate(set.decks[a.deck_number - 1]);
   const nlohmann::json injury = injury_to_json(evaluate_injury(result));
   const std::string out = a.output.empty() ? fs::path(a.deck).stem().string() + ".html" : a.output;
@@ -72,6 +72,7 @@ void run(const ReportArgs& a) {
     }
     std::cout << a.plots_dir << ": " << charts.size() << " charts (SVG and PNG)\n";
   }
+  end_if_stopped(result, a.deck);
 }
 
 const RegisterCommand reg([](CLI::App& app) {

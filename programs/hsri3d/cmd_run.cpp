@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "exit_codes.h"
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/injury/injury.h"
 #include "hsri3d/output/movie_file.h"
@@ -58,18 +59,21 @@ int run(const RunArgs& a) {
     for (const auto& d : e.diagnostics()) std::cerr << d.text() << '\n';
     std::cerr << "hsri3d: " << e.error_count() << " error(s) in " << a.deck
               << "; no run was started\n";
-    return 2;
+    return kExitBadInput;
   }
   for (const auto& w : set.warnings) std::cerr << w.text() << '\n';
-  if (set.decks.empty()) fail(a.deck + ": no data deck (a deck ends with a Z card)", 2);
+  if (set.decks.empty()) fail(a.deck + ": no data deck (a deck ends with a Z card)", kExitBadInput);
 
   fs::create_directories(a.output);
   const std::string stem = fs::path(a.deck).stem().string();
   const std::string date = a.date.empty() ? today() : a.date;
   const bool several = set.decks.size() > 1;
-  int exit_code = 0;
-  // One printout for all decks of the file, as the report's SPRINT.
-  std::ostringstream printout;
+  int exit_code = kExitDone;
+  // One printout for all decks of the file, as the report's SPRINT, written whole when the last
+  // deck is done. With several decks each deck's pages are also written whole (NAME-N.txt) as
+  // soon as that deck is done, so that a run killed part-way keeps the pages of every deck that
+  // finished, and no file is ever left half written (docs/printed-output.md).
+  std::string printout;
   for (size_t i = 0; i < set.decks.size(); ++i) {
     const Model& model = set.decks[i];
     const std::string name = several ? stem + "-" + std::to_string(i + 1) : stem;
@@ -83,7 +87,8 @@ int run(const RunArgs& a) {
     if (any_debug || units.count(6)) {
       const std::string path = units.count(6) ? units.at(6) : base.string() + ".debug";
       debug_file = std::make_unique<std::ofstream>(path);
-      if (!*debug_file) fail(path + ": cannot write the debug output (logical unit 6)");
+      if (!*debug_file)
+        fail(path + ": cannot write the debug output (logical unit 6)", kExitFailure);
       debug = std::make_unique<DebugOutput>(debug_file.get(), model.debug_words);
     }
 
@@ -110,20 +115,24 @@ int run(const RunArgs& a) {
     for (const auto& m : result.messages) std::cerr << name << ": " << m.text << '\n';
 
     // Printed output (4.2): input data (unless T field 3), output data, injury data.
-    PageWriter pages(printout, model.title, date);
+    std::ostringstream deck_printout;
+    PageWriter pages(deck_printout, model.title, date);
     if (model.switches.list_input) write_input_pages(pages, model);
     write_output_pages(pages, result);
     InjuryOptions injury_options;
     injury_options.debug = debug.get();
     InjuryReport injury = evaluate_injury(result, injury_options);
     write_injury_pages(pages, result, injury);
-    for (const auto& m : result.messages) printout << ' ' << m.text << '\n';
+    for (const auto& m : result.messages) deck_printout << ' ' << m.text << '\n';
     if (!result.completed)
-      printout << " RUN STOPPED AT TIME = " << result.stop_time << ": " << result.stop_reason
-               << '\n';
+      deck_printout << " RUN STOPPED AT TIME = " << result.stop_time << ": " << result.stop_reason
+                    << '\n';
+    if (several) write_file_atomically(base.string() + ".txt", deck_printout.str());
+    printout += deck_printout.str();
 
     const nlohmann::json injury_json = injury_to_json(injury);
     write_results(base.string() + ".json", result, injury_json);
+    if (movie) movie->finish();
     if (summary) summary->finish(result, injury_json);
     if (!a.quiet) {
       std::cout << name << ": " << result.points.size()
@@ -131,9 +140,9 @@ int run(const RunArgs& a) {
                 << " steps, " << result.statistics.evaluations << " evaluations"
                 << (result.completed ? "" : " - STOPPED: " + result.stop_reason) << '\n';
     }
-    if (!result.completed) exit_code = 3;
+    if (!result.completed) exit_code = kExitRunStopped;
   }
-  write_file_atomically((fs::path(a.output) / (stem + ".txt")).string(), printout.str());
+  write_file_atomically((fs::path(a.output) / (stem + ".txt")).string(), printout);
   return exit_code;
 }
 

@@ -4,7 +4,11 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
 #include <vector>
+
+#include "exit_codes.h"
+#include "hsri3d/simulation/time_history.h"
 
 namespace hsri3d::cli {
 
@@ -19,9 +23,18 @@ struct RegisterCommand {
   explicit RegisterCommand(CommandSetup setup) { commands().push_back(std::move(setup)); }
 };
 
-// Ends the program with `code` after printing `message` to stderr (CLI11 prints it).
-[[noreturn]] inline void fail(const std::string& message, int code = 1) {
+// Ends the program with `code` (exit_codes.h) after printing `message` to stderr.
+[[noreturn]] inline void fail(const std::string& message, int code) {
   throw CLI::RuntimeError(message, code);
+}
+
+// After the outputs of a run are written: a run that stopped on a fatal error (Table 19) ends the
+// program with kExitRunStopped, saying where it stopped.
+inline void end_if_stopped(const RunResult& run, const std::string& what) {
+  if (!run.completed)
+    fail(what + ": the run stopped at t = " + std::to_string(run.stop_time) +
+             " s: " + run.stop_reason,
+         kExitRunStopped);
 }
 
 }  // namespace hsri3d::cli

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "command.h"
+#include "exit_codes.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"hsri3d " HSRI3D_VERSION
@@ -15,10 +16,14 @@ int main(int argc, char** argv) {
     if (e.what() && *e.what()) std::cerr << "hsri3d: " << e.what() << '\n';
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version end with success; every other parse error (unknown option, missing
+    // argument, a file that does not exist, a value out of range) is bad input. CLI11's own codes
+    // (105 and the like) are not ours.
+    const int code = app.exit(e);
+    return code == 0 ? hsri3d::cli::kExitDone : hsri3d::cli::kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "hsri3d: " << e.what() << '\n';
-    return 1;
+    return hsri3d::cli::kExitFailure;
   }
-  return 0;
+  return hsri3d::cli::kExitDone;
 }

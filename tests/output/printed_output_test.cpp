@@ -154,8 +154,14 @@ TEST(PrintedOutput, PagesComeInTheReportsOrder) {
 }
 
 TEST(PrintedOutput, EveryLineFitsTheLinePrinter) {
-  for (const auto& page : print(small_run()))
+  const auto pages = print(small_run());
+  ASSERT_EQ(pages.size(), 15u);  // so that the loop below cannot pass on no pages
+  std::size_t lines = 0;
+  for (const auto& page : pages) {
+    lines += page.size();
     for (const auto& line : page) EXPECT_LE(line.size(), 132u) << line;
+  }
+  EXPECT_GT(lines, 15u * 10u);
 }
 
 TEST(PrintedOutput, VehicleKinematicsPage1) {

@@ -11,6 +11,7 @@
 #include "hsri3d/output/results_json.h"
 #include "hsri3d/output/summary_file.h"
 #include "hsri3d/query/requests.h"
+#include "prerequisite.h"
 #include "run_command.h"
 #include "sample_run.h"
 
@@ -252,7 +253,7 @@ TEST(BadRequests, IntervalsOutsideTheRun) {
 using test::run_program;
 
 TEST(QueryProgram, AnswersAndRefusesWithExitCode2) {
-  if (!fs::exists(HSRI3D_BINARY)) GTEST_SKIP() << "the hsri3d program is not built";
+  HSRI3D_REQUIRE(fs::exists(HSRI3D_BINARY), "the hsri3d program is not built");
   Files f("program");
   std::string out;
   EXPECT_EQ(run_program("query " + f.csv.string() + " --complex 105043 --gt 0 --show 3,11", out), 0)

@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <iterator>
 
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/output/reference_comparison.h"
@@ -121,6 +123,40 @@ TEST(SampleRun, AgreementWithTheReportsTables) {
   EXPECT_EQ(a.slips, 124);
   EXPECT_GE(a.share_within_one(), 0.85);
   EXPECT_GE(a.share_within_five(), 0.95);
+}
+
+// Today's agreement of every column with the report's table (build/hsri3d compare; December
+// 2026): compared values, how many within one and within five units of the last printed digit,
+// and the worst difference in those units. A whole wrong column cannot hide in the totals: each
+// column must keep its counts (one value of margin) and its worst difference (25% + 1 unit).
+// After an intended change, HSRI3D_PRINT_COLUMN_FLOORS=1 prints this table anew.
+struct ColumnFloor {
+  const char* table;
+  const char* column;
+  int values, within_one, within_five;
+  double worst_units;
+};
+const ColumnFloor kColumnFloors[] = {
+#include "a045_column_floors.inc"
+};
+
+TEST(SampleRun, EveryColumnKeepsItsAgreement) {
+  const Agreement a = compare_with_reference(sample_run(), HSRI3D_REFERENCE_DIR);
+  if (std::getenv("HSRI3D_PRINT_COLUMN_FLOORS"))
+    for (const auto& c : a.columns)
+      std::printf("    {\"%s\", \"%s\", %d, %d, %d, %.1f},\n", c.table.c_str(), c.column.c_str(),
+                  c.values, c.within_one, c.within_five, c.worst_units);
+  ASSERT_EQ(a.columns.size(), std::size(kColumnFloors));
+  for (std::size_t i = 0; i < a.columns.size(); ++i) {
+    const ColumnAgreement& c = a.columns[i];
+    const ColumnFloor& f = kColumnFloors[i];
+    const std::string name = c.table + " " + c.column;
+    ASSERT_EQ(name, std::string(f.table) + " " + f.column);
+    EXPECT_EQ(c.values, f.values) << name;
+    EXPECT_GE(c.within_one, f.within_one - 1) << name;
+    EXPECT_GE(c.within_five, f.within_five - 1) << name;
+    EXPECT_LE(c.worst_units, 1.25 * f.worst_units + 1.0) << name;
+  }
 }
 
 TEST(SampleRun, AllStarterAndPredictorCorrectorCombinationsAgree) {

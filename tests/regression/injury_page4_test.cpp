@@ -14,6 +14,7 @@
 #include "hsri3d/injury/injury.h"
 #include "hsri3d/output/csv_cells.h"
 #include "hsri3d/simulation/simulate.h"
+#include "prerequisite.h"
 #include "run_command.h"
 
 namespace hsri3d {
@@ -146,7 +147,7 @@ TEST(InjuryPage4, TheReportsChestLinesAreNotTorsoCgAccelerations) {
 using test::run_program;
 
 TEST(InjuryPage4, TheInjuryProgramAsThe1971Program) {
-  if (!std::filesystem::exists(HSRI3D_BINARY)) GTEST_SKIP() << "the hsri3d program is not built";
+  HSRI3D_REQUIRE(std::filesystem::exists(HSRI3D_BINARY), "the hsri3d program is not built");
   std::string out;
   const std::string deck = std::string(HSRI3D_SOURCE_DIR) + "/examples/a045.deck";
   ASSERT_EQ(run_program("injury " + deck + " --as-1971", out), 0) << out;
@@ -168,7 +169,7 @@ TEST(InjuryPage4, TheInjuryProgramAsThe1971Program) {
 TEST(InjuryProgram, CriteriaOfOneCsvChannel) {
   // A 100 g square pulse of 5 ms (jumps as repeated times): HIC15 = HIC36 = SI = 0.005 x 100^2.5
   // = 500 g^2.5 s, both clips 100 g.
-  if (!std::filesystem::exists(HSRI3D_BINARY)) GTEST_SKIP() << "the hsri3d program is not built";
+  HSRI3D_REQUIRE(std::filesystem::exists(HSRI3D_BINARY), "the hsri3d program is not built");
   const std::filesystem::path dir = std::filesystem::path(HSRI3D_BINARY_DIR) / "injury_program";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "square.csv") << "t,a\n0,0\n0.005,0\n0.005,100\n0.010,100\n0.010,0\n0.02,0\n";
@@ -195,7 +196,7 @@ TEST(InjuryProgram, CriteriaOfOneCsvChannel) {
 }
 
 TEST(InjuryPage4, CheckNamesTheLineCardAndFieldOfABadProbability) {
-  if (!std::filesystem::exists(HSRI3D_BINARY)) GTEST_SKIP() << "the hsri3d program is not built";
+  HSRI3D_REQUIRE(std::filesystem::exists(HSRI3D_BINARY), "the hsri3d program is not built");
   const std::filesystem::path dir = std::filesystem::path(HSRI3D_BINARY_DIR) / "injury_page4_check";
   std::filesystem::create_directories(dir);
   std::ifstream in(std::string(HSRI3D_SOURCE_DIR) + "/examples/a045.deck");

@@ -11,6 +11,7 @@
 #include <regex>
 
 #include "picture/test_runs.h"
+#include "prerequisite.h"
 #include "run_command.h"
 
 namespace hsri3d::report {
@@ -66,7 +67,7 @@ TEST(Report, DataOfTheMotionAndCharts) {
 }
 
 TEST(Report, SelfContainedHtml) {
-  if (!bundle_built()) GTEST_SKIP() << "web bundle not built: cd web && npm ci && npm run build";
+  HSRI3D_REQUIRE(bundle_built(), "web bundle not built: cd web && npm ci && npm run build");
   const RunResult run = test::hand_run();
   ReportOptions o;
   o.reference_dir = HSRI3D_REFERENCE_DIR;
@@ -99,13 +100,13 @@ TEST(Report, SelfContainedHtml) {
 }
 
 TEST(Report, HeadlessChromiumDrawsChartsAndTheMotion) {
-  if (!fs::exists("/usr/bin/chromium"))
-    GTEST_SKIP() << "Chromium is not installed (/usr/bin/chromium; Debian: apt-get install "
-                    "chromium): the browser test is skipped";
+  HSRI3D_REQUIRE(fs::exists("/usr/bin/chromium"),
+                 "Chromium is not installed (/usr/bin/chromium; Debian: apt-get install "
+                 "chromium): the browser test is skipped");
   const fs::path web = fs::path(HSRI3D_SOURCE_DIR) / "web";
-  if (!fs::exists(web / "node_modules" / "playwright-core"))
-    GTEST_SKIP() << "playwright-core is not installed: cd web && npm ci";
-  if (!bundle_built()) GTEST_SKIP() << "web bundle not built: cd web && npm ci && npm run build";
+  HSRI3D_REQUIRE(fs::exists(web / "node_modules" / "playwright-core"),
+                 "playwright-core is not installed: cd web && npm ci");
+  HSRI3D_REQUIRE(bundle_built(), "web bundle not built: cd web && npm ci && npm run build");
   const fs::path dir = fs::path(testing::TempDir()) / "chromium-report";
   fs::remove_all(dir);
   fs::create_directories(dir / "profile");

@@ -889,7 +889,7 @@ void DeckCompiler::card_s(const CardRecord& c) {
   check_numbers(c, 4);
   bool ok = positive(c, 1);
   ok = non_negative(c, 2) && ok;
-  const auto nmax = whole(c, 3, 0, 40, "a whole number of subdivisions 0-40");
+  const auto nmax = whole(c, 3, 0, kMaxSubdivisions, "a whole number of subdivisions 0-20");
   ok = non_negative(c, 4) && ok;
   if (c.special.empty()) return;
   const CardRecord& w = c.special[0];

@@ -32,6 +32,9 @@ inline constexpr int kMaxContacts = 25;
 inline constexpr int kMaxContactTimePoints = 300;  // all contacts together
 inline constexpr int kMaxTablePoints = 100;        // per acceleration table
 inline constexpr int kMaxReportedInteractions = 40;
+// S card field 3: halvings of the maximum time step; the integrator's time grid has 20 levels
+// (integration TimeGrid::kFinestLevel, asserted equal in tests/regression/report_limits_test).
+inline constexpr int kMaxSubdivisions = 20;
 inline constexpr int kBeltSegments = 4;
 
 // Where a value came from: file, line and columns of its card (1-based columns).

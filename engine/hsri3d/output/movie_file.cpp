@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <istream>
 #include <ostream>
 #include <sstream>
@@ -195,9 +196,11 @@ std::string format_movie_frame(const MovieFrame& f) {
 }
 
 MovieFileWriter::MovieFileWriter(const std::string& path, const Model& model)
-    : file_(std::make_unique<std::ofstream>(path)), out_(file_.get()), path_(path) {
+    : file_(std::make_unique<std::ofstream>(path + ".partial", std::ios::binary | std::ios::trunc)),
+      out_(file_.get()),
+      path_(path) {
   if (!*file_)
-    throw MovieFileError(fmt::format("{}: cannot open the movie file for writing", path));
+    throw MovieFileError(fmt::format("{}: cannot open the movie file for writing", partial_path()));
   *out_ << format_movie_header(movie_header(model));
   out_->flush();
 }
@@ -217,6 +220,18 @@ void MovieFileWriter::add(const MovieFrame& frame) {
   ++frames_;
 }
 
+void MovieFileWriter::finish() {
+  if (!file_) return;
+  file_->close();
+  if (!*file_) throw MovieFileError(fmt::format("{}: write failed", partial_path()));
+  file_.reset();
+  std::error_code ec;
+  std::filesystem::rename(partial_path(), path_, ec);
+  if (ec)
+    throw MovieFileError(
+        fmt::format("cannot rename '{}' to '{}': {}", partial_path(), path_, ec.message()));
+}
+
 void write_movie_file(std::ostream& out, const MovieFile& movie) {
   out << format_movie_header(movie.header);
   for (const auto& f : movie.frames) out << format_movie_frame(f);
@@ -225,6 +240,7 @@ void write_movie_file(std::ostream& out, const MovieFile& movie) {
 void write_movie_file(const std::string& path, const RunResult& result) {
   MovieFileWriter writer(path, result.model);
   for (const auto& p : result.points) writer.add(p);
+  writer.finish();
 }
 
 // ---- Reading ------------------------------------------------------------------------------

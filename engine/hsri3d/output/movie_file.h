@@ -105,10 +105,18 @@ std::string format_movie_frame(const MovieFrame& frame);
 
 // Writes a movie file as the run goes: the header at construction, one block per print point.
 // Use as RunOptions::on_print_point:  options.on_print_point = [&](auto& p) { writer.add(p); };
+// Written as the run goes, one block per print point, flushed, so that a run that stops
+// part-way keeps every block it reached. A file written to a path grows under
+// "<path>.partial" and becomes "<path>" at finish(), so a run killed part-way never leaves a
+// truncated movie file under the real name (nor replaces an older good one).
 class MovieFileWriter {
  public:
   MovieFileWriter(const std::string& path, const Model& model);  // throws MovieFileError
   explicit MovieFileWriter(std::ostream& out, const Model& model);
+  // Closes the file and renames "<path>.partial" to "<path>" (no-op for a stream). Throws
+  // MovieFileError.
+  void finish();
+  std::string partial_path() const { return path_ + ".partial"; }
   void add(const PrintPoint& point);
   void add(const MovieFrame& frame);
   // Callable form for RunOptions::on_print_point.
