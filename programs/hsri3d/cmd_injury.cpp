@@ -14,6 +14,7 @@
 #include "command.h"
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/injury/injury.h"
+#include "hsri3d/output/injury_pages.h"
 #include "hsri3d/output/results_csv.h"
 #include "hsri3d/simulation/simulate.h"
 

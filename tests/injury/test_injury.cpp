@@ -1,88 +1,17 @@
-// The report's injury quantities, pages and input checks (injury/injury.h) on hand-built runs:
-// every channel is a sum of triangles whose knots fall on the 0.5 ms step grid, so the
-// piecewise-linear channel is the triangle itself and crossings follow from similar triangles.
+// The report's injury quantities and input checks (injury/injury.h) on the hand-built run of
+// injury_test_run.h.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <sstream>
 
 #include "hsri3d/injury/injury.h"
+#include "injury/injury_test_run.h"
 
 using namespace hsri3d;
+using namespace hsri3d::injury_test;
 
 namespace {
-
-constexpr double g = kStandardGravity;
-
-// Triangle of height A on [t0, t1] peaking at tp.
-double tri(double t, double t0, double tp, double t1, double A) {
-  if (t <= t0 || t >= t1) return 0.0;
-  return t <= tp ? A * (t - t0) / (tp - t0) : A * (t1 - t) / (t1 - tp);
-}
-
-Model test_model() {
-  Model m;
-  m.title = "INJURY TEST RUN";
-  m.ellipsoids[0].present = true;
-  m.ellipsoids[0].number = 1;
-  m.ellipsoids[0].name = "CHEST";
-  m.ellipsoids[2].present = true;
-  m.ellipsoids[2].number = 3;
-  m.ellipsoids[2].name = "KNEE";
-  m.ellipsoids[2].segment = Segment::Legs;
-  for (int c = 0; c < 2; ++c) {
-    m.contacts[c].present = true;
-    m.contacts[c].number = c + 1;
-  }
-  m.designations.seat_back = 1;
-  m.designations.seat_cushion = 2;
-  m.designations.chest = 1;
-  m.designations.knee = 3;
-  for (auto& b : m.belts) b.defined = b.used = true;
-  m.belts[3].tolerance = 800.0;  // right lap belt: its own M field 8 tolerance
-  m.tolerances.severity_index = 100.0;
-  m.probabilities.given = true;
-  m.probabilities.p = {0.39, 0.292, 0.046};
-  m.probabilities.names = {"    FRONT COLLISION     ", " RIGHT FRONT PASSENGER  ",
-                           "SHOULDER & LAP BELT USE "};
-  return m;
-}
-
-// Steps every 0.5 ms from 0 to 0.1 s; print points every 5 ms (copied from the steps).
-RunResult test_run() {
-  RunResult r;
-  r.model = test_model();
-  for (int k = 0; k <= 200; ++k) {
-    const double t = 0.0005 * k;
-    StepSample s;
-    s.time = t;
-    // head lateral: 60 g at 20 ms (10-30 ms) and 50 g at 55 ms (50-60 ms)
-    const double side = tri(t, 0.010, 0.020, 0.030, 60.0) + tri(t, 0.050, 0.055, 0.060, 50.0);
-    s.head_acceleration_b = Vec3(0.0, side * g, 0.0);
-    s.head_acceleration = s.head_acceleration_b;
-    // chest: -30 g A-P throughout, S-I 30 g at 70 ms (65-75 ms)
-    s.chest_acceleration_b = Vec3(-30.0 * g, 0.0, tri(t, 0.065, 0.070, 0.075, 30.0) * g);
-    // knee 1600 lb from 80 to 90 ms with 0.5 ms ramps
-    s.ellipsoid_force[2] = tri(t, 0.0795, 0.080, 0.0805, 1600.0) +
-                           (t >= 0.0805 && t <= 0.0895 ? 1600.0 : 0.0) +
-                           tri(t, 0.0895, 0.090, 0.0905, 1600.0);
-    s.belt_force = {tri(t, 0.03, 0.05, 0.07, 1000.0), tri(t, 0.03, 0.05, 0.07, 900.0),
-                    tri(t, 0.03, 0.05, 0.07, 1000.0), tri(t, 0.03, 0.05, 0.07, 1000.0)};
-    // (StepSample::relative_angles is not zeroed by its initializer: Eigen leaves Vec3 unset)
-    s.relative_angles = {Vec3::Zero(), Vec3::Zero()};
-    // neck pitch -35 deg, down to -75 deg at 40 ms (30-50 ms)
-    s.relative_angles[0] = Vec3(0.0, (-35.0 - tri(t, 0.030, 0.040, 0.050, 40.0)) * kDegree, 0.0);
-    r.steps.push_back(s);
-    if (k % 10 == 0) {
-      PrintPoint p;
-      p.time = t;
-      r.points.push_back(p);
-    }
-  }
-  r.completed = true;
-  r.stop_time = 0.1;
-  return r;
-}
 
 const ToleranceCheck* find(const InjuryReport& r, const std::string& q) {
   for (const auto& c : r.checks)
@@ -260,59 +189,6 @@ TEST(InjuryQuantities, SampleFromPrintPointRotatesIntoSegmentComponents) {
   EXPECT_DOUBLE_EQ(s.ellipsoid_force[0], 150.0);
   EXPECT_DOUBLE_EQ(s.chest_force, 150.0);
   EXPECT_DOUBLE_EQ(s.belt_force[2], 55.0);
-}
-
-TEST(InjuryPages, TheFiveInjuryPages) {
-  const RunResult run = test_run();
-  const InjuryReport r = evaluate_injury(run);
-  std::ostringstream out;
-  PageWriter pw(out, run.model.title, "JAN 01, 2025");
-  write_injury_pages(pw, run, r);
-  const std::string s = out.str();
-  EXPECT_EQ(pw.page(), 5);  // tolerances, angles, excursions, probability, modern criteria
-  EXPECT_NE(s.find("SUMMARY OF TOLERANCE DATA USED IN INJURY CRITERIA"), std::string::npos);
-  EXPECT_NE(s.find("1. 100"), std::string::npos);  // the severity index tolerance as given
-  EXPECT_NE(s.find("5. 1800 LB COMBINED"), std::string::npos);
-  EXPECT_NE(s.find("6. 800 LB COMBINED"), std::string::npos);
-  EXPECT_NE(s.find("9. 16/26"), std::string::npos);
-  EXPECT_NE(s.find("VAN KIRK"), std::string::npos);
-  // page 3: hip flexion = upper limit 30 + 90 = 120 deg, hyperextension -(-90 + 90) = 0
-  EXPECT_NE(s.find("FLEXION             120 DEG"), std::string::npos);
-  EXPECT_NE(s.find("STIFF TORSO"), std::string::npos);
-  // page 4: the first head side line
-  std::istringstream lines(s);
-  std::string line;
-  int side = 0;
-  while (std::getline(lines, line))
-    if (line.rfind(" HEAD SIDE ACCELERATION", 0) == 0) {
-      std::istringstream f(line.substr(29));
-      double peak, tp, dur, t0, t1;
-      std::string unit;
-      int wc;
-      f >> peak >> unit >> tp >> dur >> t0 >> t1 >> wc;
-      if (side == 0) {
-        EXPECT_DOUBLE_EQ(peak, 60.0);
-        EXPECT_EQ(unit, "G");
-        EXPECT_DOUBLE_EQ(tp, 0.02);
-        EXPECT_DOUBLE_EQ(dur, 0.0047);  // 20 ms x (1 - 46/60) = 4.67 ms
-        EXPECT_DOUBLE_EQ(t0, 0.0177);
-        EXPECT_DOUBLE_EQ(t1, 0.0223);
-        EXPECT_EQ(wc, 1);
-      }
-      ++side;
-    }
-  EXPECT_EQ(side, 2);
-  EXPECT_NE(s.find("1. PROBABILITY OF FRONT COLLISION - 0.3900"), std::string::npos);
-  EXPECT_NE(s.find("PROBABILITY OF OCCURRENCE - 0.0052"), std::string::npos);
-  EXPECT_NE(s.find("HIC15"), std::string::npos);
-  EXPECT_NE(s.find("G**2.5 SEC"), std::string::npos);
-
-  const nlohmann::json j = injury_to_json(r);
-  EXPECT_EQ(j["modern"][0]["name"], "HIC15");
-  EXPECT_EQ(j["modern"][0]["unit"], "G**2.5 SEC");
-  EXPECT_EQ(j["severity_index"]["unit"], "g^2.5 s");
-  EXPECT_NEAR(j["probability"]["product"].get<double>(), 0.39 * 0.292 * 0.046, 1e-15);
-  EXPECT_EQ(j["checks"].size(), r.checks.size());
 }
 
 TEST(InjuryInput, BadInputNamesCardAndField) {

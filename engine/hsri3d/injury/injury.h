@@ -3,7 +3,10 @@
 // EXCES, DESCPT and PAGE4 of Table 23; reference 28) and the modern criteria (HIC, 3 ms clip,
 // SAE J211/1 channel filtering). Inputs: a RunResult (time_history.h) and its Model (X card
 // tolerances, K card designations, M card belt tolerances, Y card probabilities).
-// docs/injury.md states every definition, default and choice.
+// docs/injury.md states every definition, default and choice. The files: tolerances.cpp (X and M
+// card defaults, input checks), samples.cpp (the samples and their channels), report_checks.cpp
+// (page 4's tolerance tests), modern_criteria.cpp, evaluate.cpp, injury_json.cpp; the printed
+// pages are output/injury_pages.h.
 
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -13,7 +16,6 @@
 #include "hsri3d/injury/criteria.h"
 #include "hsri3d/injury/signal.h"
 #include "hsri3d/model/model.h"
-#include "hsri3d/output/page.h"
 #include "hsri3d/simulation/debug_output.h"
 #include "hsri3d/simulation/time_history.h"
 
@@ -135,9 +137,6 @@ struct InjuryReport {
 };
 
 InjuryReport evaluate_injury(const RunResult& run, const InjuryOptions& options = {});
-
-// Table 15 pages 2-5 and a page of modern criteria, part "INJURY DATA".
-void write_injury_pages(PageWriter& pages, const RunResult& run, const InjuryReport& report);
 
 // Machine-readable summary: every number with its unit and definition.
 nlohmann::json injury_to_json(const InjuryReport& report);
