@@ -130,6 +130,30 @@ json report_data(const RunResult& run, const ReportOptions& options) {
       charts.push_back(chart_json(c));
     }
   }
+  // Test overlays: one chart per rated pair, the test curve as the (dashed) reference.
+  if (options.correlation.is_object())
+    for (const auto& c : options.correlation.value("channels", json::array())) {
+      const auto& cur = c.at("curves");
+      const std::string ours = c.at("ours").value("name", ""),
+                        code = c.at("ours").value("code", "");
+      json chart = {
+          {"id", "test-" + code},
+          {"group", "Test comparison (ISO/TS 18571)"},
+          {"title", fmt::format("{} - rating {:.3f} ({})", ours, c.at("rating").get<double>(),
+                                c.at("grade").get<std::string>())},
+          {"unit", c.at("unit")},
+          {"quantity", "SI"}};
+      chart["series"] = json::array({{{"name", "hsri3d " + code},
+                                      {"t", cur.at("ours").at("t")},
+                                      {"v", cur.at("ours").at("x")},
+                                      {"reference", false}},
+                                     {{"name", "test " + c.at("test").value("code", "") + " " +
+                                                   c.at("test").value("name", "")},
+                                      {"t", cur.at("test").at("t")},
+                                      {"v", cur.at("test").at("x")},
+                                      {"reference", true}}});
+      charts.push_back(chart);
+    }
   data["charts"] = charts;
 
   // Motion: inertial simulator coordinates (in); the front end converts to the stick system.
@@ -349,6 +373,33 @@ details > summary { cursor: pointer; font-weight: bold; margin: 0.6em 0; }
 
 }  // namespace
 
+namespace {
+
+// The ISO/TS 18571 ratings of the test comparison: one row per pair.
+std::string ratings_table(const json& c) {
+  std::string h = "<h2 id=\"test-comparison\">Test comparison (ISO/TS 18571)</h2>\n";
+  h += "<p>Test: " + html_escape(c.value("test", "")) +
+       ". Curves in SI units; charts under Time histories, group Test comparison (the test "
+       "dashed).</p>\n<table id=\"ratings\"><tr><th>ours</th><th>test</th><th>unit</th>"
+       "<th>corridor</th><th>phase</th><th>magnitude</th><th>slope</th><th>rating</th>"
+       "<th>grade</th><th>shift (ms)</th></tr>\n";
+  for (const auto& r : c.value("channels", json::array()))
+    h += fmt::format(
+        "<tr><td>{} {}</td><td>{} {}</td><td>{}</td><td>{:.3f}</td><td>{:.3f}</td><td>{:.3f}</td>"
+        "<td>{:.3f}</td><td>{:.3f}</td><td>{}</td><td>{:.1f}</td></tr>\n",
+        html_escape(r.at("ours").value("code", "")), html_escape(r.at("ours").value("name", "")),
+        html_escape(r.at("test").value("code", "")), html_escape(r.at("test").value("name", "")),
+        html_escape(r.value("unit", "")), r.value("corridor", 0.0), r.value("phase", 0.0),
+        r.value("magnitude", 0.0), r.value("slope", 0.0), r.value("rating", 0.0),
+        html_escape(r.value("grade", "")), 1000.0 * r.value("time_shift_s", 0.0));
+  h += fmt::format("</table>\n<p>Mean rating {:.3f} ({}), lowest {:.3f}.</p>\n",
+                   c.value("mean_rating", 0.0), html_escape(c.value("mean_grade", "")),
+                   c.value("min_rating", 0.0));
+  return h;
+}
+
+}  // namespace
+
 std::string report_html(const RunResult& run, const json& injury, const ReportOptions& options) {
   const std::string bundle = load_web_bundle(options.bundle_path);
   const json data = report_data(run, options);
@@ -375,6 +426,7 @@ std::string report_html(const RunResult& run, const json& injury, const ReportOp
       "vehicle system (red x forward, green y right, blue z down).</p>\n";
   h += "<h2 id=\"plots\">Time histories</h2>\n<p>Drag across a chart to zoom, double-click to "
        "reset; the legend shows the values under the cursor.</p>\n<div id=\"charts\"></div>\n";
+  if (options.correlation.is_object()) h += ratings_table(options.correlation);
   h += "<h2 id=\"injury\">Injury</h2>\n";
   h += injury.is_null() || injury.empty() ? std::string("<p>No injury data given.</p>\n")
                                           : json_html(injury);

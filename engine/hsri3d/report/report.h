@@ -22,6 +22,10 @@ struct ReportOptions {
   std::string reference_dir;         // when set: overlay the printed values of these CSVs
   double omega = 3.0;                // in, stick-figure cross-bar length (report 5.1)
   std::string generator = "hsri3d";  // e.g. "hsri3d 0.1.0", written in the page footer
+  // When set: ISO/TS 18571 ratings of the run against a test, with each pair's two curves
+  // (correlation_to_json with curves, correlation/correlate.h): a ratings table and one chart per
+  // pair, the test curve drawn as a reference.
+  nlohmann::json correlation;
 };
 
 // The bundle's text; throws ReportError naming the command that builds it when it is missing.
