@@ -13,6 +13,7 @@
 #include "hsri3d/correlation/correlate.h"
 #include "hsri3d/injury/injury.h"
 #include "hsri3d/output/results_csv.h"
+#include "hsri3d/output/results_json.h"
 #include "hsri3d/report/report.h"
 #include "hsri3d/testdata/export_channels.h"
 #include "run_input.h"
@@ -27,6 +28,7 @@ struct CorrelateArgs {
   double end = std::numeric_limits<double>::quiet_NaN();
   double min_rating = -1.0;
   bool no_match_filter = false;
+  bool summary = false;
   std::string position = "1";
 };
 
@@ -59,7 +61,9 @@ void run(const CorrelateArgs& a) {
   } catch (const testdata::TestDataError& e) {
     fail(e.what(), 2);
   }
-  const RunInput in = load_run_input(a.run, a.deck_number);
+  if (a.summary && std::filesystem::path(a.run).extension() != ".json")
+    fail("--summary: RUN must be the run's JSON summary (run.json), where the ratings go", 2);
+  RunInput in = load_run_input(a.run, a.deck_number);
   if (!a.report.empty() && !in.run)
     fail("-o/--report: the HTML report needs RUN to be a deck (it shows the motion)", 2);
   testdata::ExportOptions eo;
@@ -86,6 +90,10 @@ void run(const CorrelateArgs& a) {
   print_table(result);
   if (!a.json.empty())
     write_file_atomically(a.json, correlation_to_json(result, co).dump(2) + "\n");
+  if (a.summary) {
+    in.table.correlation = correlation_to_json(result, co);
+    write_results_json(a.run, in.table);
+  }
   if (!a.report.empty()) {
     report::ReportOptions ro;
     ro.bundle_path = a.bundle;
@@ -109,16 +117,14 @@ const RegisterCommand reg([](CLI::App& app) {
   auto args = std::make_shared<CorrelateArgs>();
   CLI::App* sub = app.add_subcommand(
       "correlate", "Rate a run's channels against a test's by ISO/TS 18571 (ISO-MME or CSV)");
-  sub->add_option("run", args->run, "Results CSV/JSON, or a deck (which is then run)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  sub->add_option("run", args->run, "Results CSV/JSON, or a deck (which is then run)")->required();
   sub->add_option("test", args->test, "ISO-MME data set (folder, .mme, .zip) or CSV file")
-      ->required()
-      ->check(CLI::ExistingPath);
-  sub->add_option("--map", args->map, "Mapping file: \"OUR CHANNEL = TEST CHANNEL\" per line")
-      ->check(CLI::ExistingFile);
+      ->required();
+  sub->add_option("--map", args->map, "Mapping file: \"OUR CHANNEL = TEST CHANNEL\" per line");
   sub->add_option("-o,--report", args->report, "HTML report with the test curves overlaid");
   sub->add_option("--json", args->json, "Ratings as JSON");
+  sub->add_flag("--summary", args->summary,
+                "Also put the ratings into RUN, the run's JSON summary (key \"correlation\")");
   sub->add_option("--deck-number", args->deck_number, "Which deck of the file (default 1)");
   sub->add_option("--start", args->start, "Start of the interval of evaluation, s");
   sub->add_option("--end", args->end, "End of the interval of evaluation, s");

@@ -66,9 +66,7 @@ const RegisterCommand reg([](CLI::App& app) {
   exp->require_subcommand(1);
   CLI::App* sub = exp->add_subcommand(
       "mme", "An ISO/TS 13499 (ISO-MME) data set of the occupant channels, SI units");
-  sub->add_option("run", args->run, "Results CSV/JSON, or a deck (which is then run)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  sub->add_option("run", args->run, "Results CSV/JSON, or a deck (which is then run)")->required();
   sub->add_option("-o,--output", args->output, "Folder of the data set")->required();
   sub->add_option("--name", args->name, "Test number and file stem (default: the folder's name)");
   sub->add_option("--deck-number", args->deck_number, "Which deck of the file (default 1)");

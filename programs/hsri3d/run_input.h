@@ -21,6 +21,8 @@ struct RunInput {
 
 inline RunInput load_run_input(const std::string& path, int deck_number = 1) {
   RunInput in;
+  if (!std::filesystem::is_regular_file(path))
+    fail(path + ": no such file (RUN: a results CSV/JSON or a deck)", 2);
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".csv" || ext == ".json") {
     try {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -98,6 +99,59 @@ TEST(Report, SelfContainedHtml) {
   EXPECT_EQ(rest.find("https://"), std::string::npos);
 }
 
+// Ratings of two pairs as correlation_to_json(..., curves = true) writes them
+// (correlation/correlate.h; tests/correlation checks that layout).
+nlohmann::json sample_correlation() {
+  nlohmann::json channels = nlohmann::json::array();
+  for (int k = 0; k < 2; ++k) {
+    nlohmann::json t = nlohmann::json::array(), ours = nlohmann::json::array(),
+                   test = nlohmann::json::array();
+    for (int i = 0; i <= 100; ++i) {
+      t.push_back(0.001 * i);
+      ours.push_back(std::sin(0.03 * i) * (k + 1));
+      test.push_back(std::sin(0.03 * i - 0.05) * (k + 1) * 1.1);
+    }
+    channels.push_back(
+        {{"ours",
+          {{"code", k ? "11CHST000000ACX0" : "11HEAD000000ACX0"},
+           {"name", k ? "Chest X" : "Head X"}}},
+         {"test", {{"code", k ? "11CHST000000ACXC" : "11HEAD000000ACXA"}, {"name", "sled test"}}},
+         {"unit", "m/(s*s)"},
+         {"corridor", 0.9},
+         {"phase", 0.95},
+         {"magnitude", 0.85},
+         {"slope", 0.8},
+         {"rating", 0.88},
+         {"grade", "good"},
+         {"time_shift_s", 0.0017},
+         {"curves", {{"ours", {{"t", t}, {"x", ours}}}, {"test", {{"t", t}, {"x", test}}}}}});
+  }
+  return {{"standard", "ISO/TS 18571"}, {"test", "sled-test-12"}, {"channels", channels},
+          {"mean_rating", 0.88},        {"min_rating", 0.88},     {"mean_grade", "good"}};
+}
+
+TEST(Report, TestOverlaysAndTheRatingsTable) {
+  ReportOptions o;
+  o.correlation = sample_correlation();
+  const nlohmann::json data = report_data(test::hand_run(), o);
+  int overlays = 0;
+  for (const auto& c : data["charts"])
+    if (c["group"] == "Test comparison (ISO/TS 18571)") {
+      ++overlays;
+      ASSERT_EQ(c["series"].size(), 2u);
+      EXPECT_FALSE(c["series"][0]["reference"].get<bool>());
+      EXPECT_TRUE(c["series"][1]["reference"].get<bool>());  // the test: dashed
+      EXPECT_EQ(c["series"][1]["v"].size(), 101u);
+      EXPECT_EQ(c["unit"], "m/(s*s)");
+    }
+  EXPECT_EQ(overlays, 2);
+  if (!bundle_built()) GTEST_SKIP() << "web bundle not built: cd web && npm ci && npm run build";
+  const std::string html = report_html(test::hand_run(), sample_injury(), o);
+  EXPECT_NE(html.find("<table id=\"ratings\">"), std::string::npos);
+  EXPECT_NE(html.find("<td>0.880</td><td>good</td><td>1.7</td>"), std::string::npos);
+  EXPECT_NE(html.find("Mean rating 0.880 (good)"), std::string::npos);
+}
+
 TEST(Report, HeadlessChromiumDrawsChartsAndTheMotion) {
   if (!fs::exists("/usr/bin/chromium"))
     GTEST_SKIP() << "Chromium is not installed (/usr/bin/chromium; Debian: apt-get install "
@@ -112,6 +166,7 @@ TEST(Report, HeadlessChromiumDrawsChartsAndTheMotion) {
   const fs::path html = dir / "report.html";
   ReportOptions o;
   o.reference_dir = HSRI3D_REFERENCE_DIR;
+  o.correlation = sample_correlation();
   write_report(html.string(), test::hand_run(), sample_injury(), o);
   const fs::path shot = fs::current_path() / "report_screenshot.png";
   const std::string cmd = "node '" + std::string(HSRI3D_SOURCE_DIR) +
@@ -130,8 +185,10 @@ TEST(Report, HeadlessChromiumDrawsChartsAndTheMotion) {
   const auto& c = r["check"];
   ASSERT_TRUE(c.is_object()) << out;
   const int charts = c["charts"];
-  EXPECT_GT(charts, 20);  // every channel group, and the reference comparison
+  EXPECT_GT(charts, 20);  // every channel group, the reference comparison, the test overlays
   EXPECT_EQ(c["chartsDrawn"], charts);
+  EXPECT_EQ(c["testCharts"], 2);   // one chart per rated pair, drawn (chartsDrawn above)
+  EXPECT_EQ(c["ratingsRows"], 2);  // and one row of the ratings table per pair
   EXPECT_GT(c["viewPixels"].get<int>(), 500);  // the 3D view is not blank
   EXPECT_EQ(c["frames"], 11);
   EXPECT_TRUE(fs::exists(shot));

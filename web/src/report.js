@@ -270,6 +270,9 @@ function nonBlank(ctx, w, h) {
 
 function selfCheck() {
   const out = { charts: charts.length, chartsDrawn: 0, viewPixels: 0, frames: 0 };
+  // Test overlays (ISO/TS 18571 comparison): their charts and the ratings table's rows.
+  out.testCharts = document.querySelectorAll('[id^="chart-test-"]').length;
+  out.ratingsRows = Math.max(0, document.querySelectorAll('#ratings tr').length - 1);
   for (const u of charts) {
     const c = u.ctx.canvas;
     if (nonBlank(u.ctx, c.width, c.height) > 50) ++out.chartsDrawn;

@@ -66,6 +66,9 @@ struct ResultsFile {
   std::vector<ResultsMessage> messages;
   nlohmann::json controls = nlohmann::json::object();
   nlohmann::json injury = nlohmann::json::object();
+  // ISO/TS 18571 ratings against a test (hsri3d correlate --summary; docs/test-data.md), written
+  // to the JSON summary only when set.
+  nlohmann::json correlation;
   nlohmann::json statistics = nlohmann::json::object();  // integration counts (KNTOT, ...)
 
   std::vector<std::string> sources;  // files read, for messages

@@ -110,6 +110,7 @@ void write_results_json(const std::string& path, const ResultsFile& t) {
   }
   j["channels"] = chans;
   j["injury"] = t.injury;
+  if (!t.correlation.is_null()) j["correlation"] = t.correlation;
   write_file_atomically(path, j.dump(1) + "\n");
 }
 
@@ -182,6 +183,7 @@ ResultsFile read_results_json(const std::string& path) {
       t.ellipsoids.push_back({e.at("number").get<int>(), e.at("name").get<std::string>(),
                               e.at("segment").get<std::string>()});
     t.injury = j.at("injury");
+    if (j.contains("correlation")) t.correlation = j.at("correlation");
     return t;
   } catch (const nlohmann::json::exception& e) {
     throw ResultsError(fmt::format("'{}' is corrupt: {}", path, e.what()));
