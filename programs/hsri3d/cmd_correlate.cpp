@@ -75,13 +75,18 @@ void run(const CorrelateArgs& a) {
   correlation::Correlation result;
   try {
     const auto ours = testdata::export_channels(in.table, in.run ? &*in.run : nullptr, eo);
-    if (pairs.empty()) pairs = correlation::default_mapping(ours, test);
+    if (pairs.empty()) {
+      pairs = correlation::default_mapping(ours, test);
+      co.skip_unratable = true;
+    }
     if (pairs.empty())
       fail(fmt::format("{}: no test channel's ISO code matches one of ours; give --map FILE "
                        "(docs/test-data.md lists our codes)",
                        a.test),
            2);
     result = correlation::correlate(ours, test, pairs, co);
+    for (const auto& s : result.skipped) std::cerr << "hsri3d: not rated: " << s.reason << '\n';
+    if (result.channels.empty()) fail(a.test + ": no pair could be rated", 2);
   } catch (const testdata::TestDataError& e) {
     fail(e.what(), 2);
   } catch (const correlation::RatingError& e) {

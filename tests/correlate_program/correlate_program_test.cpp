@@ -152,6 +152,28 @@ TEST(CorrelateProgram, ResultsFileAndMappingFile) {
       << out;
 }
 
+TEST(CorrelateProgram, TheRunAgainstItsOwnExport) {
+  // Every channel of the export pairs with itself by code; the quiet ones (lateral accelerations
+  // of this frontal run, zero throughout) cannot be rated and are skipped, the others rate 1.
+  const fs::path dir = scratch("self") / "a045";
+  std::string out;
+  ASSERT_EQ(test::run_program("export mme '" + kDeck + "' -o '" + dir.string() + "'", out), 0)
+      << out;
+  const std::string json = (dir.parent_path() / "self.json").string();
+  ASSERT_EQ(test::run_program("correlate '" + kDeck + "' '" + dir.string() + "' --json '" + json +
+                                  "' --min-rating 0.999",
+                              out),
+            0)
+      << out;
+  EXPECT_NE(out.find("not rated: default mapping (\"Vehicle acceleration Y\""), std::string::npos)
+      << out;
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_GT(j["channels"].size(), 15u);
+  EXPECT_EQ(j["channels"].size() + j["skipped"].size(), 36u);
+  EXPECT_NEAR(j["min_rating"].get<double>(), 1.0, 1e-6);  // 9 digits written
+}
+
 TEST(CorrelateProgram, BadDataSetExitsTwoNamingTheFile) {
   const fs::path dir = scratch("badset") / "a045-test";
   fs::copy(kTest, dir, fs::copy_options::recursive);

@@ -95,4 +95,16 @@ TEST(Correlate, MappingFileByNameAndItsErrors) {
     EXPECT_NE(std::string(e.what()).find("in N"), std::string::npos) << e.what();
   }
   EXPECT_THROW(correlate(ours, test, {{"nobody", "Belt B", 3}}), TestDataError);
+  // A reference zero throughout cannot be rated: an error, or skipped with its reason.
+  TestData quiet;
+  quiet.channels = {channel("", "zero", "m/(s*s)", 0.0)};
+  const std::vector<ChannelPair> zero_pair = {{"chest x", "zero", 0}};
+  EXPECT_THROW(correlate(ours, quiet, zero_pair), RatingError);
+  CorrelationOptions skip;
+  skip.skip_unratable = true;
+  const Correlation c = correlate(ours, quiet, zero_pair, skip);
+  EXPECT_TRUE(c.channels.empty());
+  ASSERT_EQ(c.skipped.size(), 1u);
+  EXPECT_NE(c.skipped[0].reason.find("zero over the interval"), std::string::npos);
+  EXPECT_EQ(correlation_to_json(c, skip)["skipped"].size(), 1u);
 }

@@ -110,8 +110,11 @@ Correlation correlate(const std::vector<TestChannel>& ours, const testdata::Test
     try {
       r.rating = rate_iso18571(r.test, r.ours, o.t_start, o.t_end, o.parameters);
     } catch (const RatingError& e) {
-      throw RatingError(
-          fmt::format("{} (\"{}\" against \"{}\"): {}", where, a->name, b->name, e.what()));
+      std::string why =
+          fmt::format("{} (\"{}\" against \"{}\"): {}", where, a->name, b->name, e.what());
+      if (!o.skip_unratable) throw RatingError(why);
+      c.skipped.push_back({p, std::move(why)});
+      continue;
     }
     c.channels.push_back(std::move(r));
   }
@@ -165,6 +168,13 @@ nlohmann::json correlation_to_json(const Correlation& c, const CorrelationOption
              {{"corridor", p.w_z}, {"phase", p.w_p}, {"magnitude", p.w_m}, {"slope", p.w_s}}},
             {"resampling_step_s", p.dt}}},
           {"channels", list},
+          {"skipped",
+           [&] {
+             json sk = json::array();
+             for (const auto& x : c.skipped)
+               sk.push_back({{"ours", x.pair.ours}, {"test", x.pair.test}, {"reason", x.reason}});
+             return sk;
+           }()},
           {"mean_rating", c.mean_rating},
           {"min_rating", c.min_rating},
           {"mean_grade", grade_name(grade_of(c.mean_rating))}};

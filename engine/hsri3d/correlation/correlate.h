@@ -34,6 +34,11 @@ struct CorrelationOptions {
   // Filter our channel with the test channel's class (its header's CFC, else its code's filter
   // class letter) before rating, so that both curves are filtered alike.
   bool match_filter = true;
+  // Pairs that cannot be rated (a reference zero over the interval, an interval not covered):
+  // skipped with their reason (true; used for the default mapping, where a quiet channel such as
+  // a lateral acceleration of a frontal test is normal) or an error (false; a mapping file's
+  // pairs were asked for by name).
+  bool skip_unratable = false;
   Iso18571Parameters parameters;
 };
 
@@ -45,9 +50,15 @@ struct ChannelRating {
   injury::Series ours, test;  // the two curves as rated (SI), for overlays
 };
 
+struct SkippedPair {
+  ChannelPair pair;
+  std::string reason;
+};
+
 struct Correlation {
   std::string test_source;
   std::vector<ChannelRating> channels;
+  std::vector<SkippedPair> skipped;
   double mean_rating = 0.0;  // mean of the channels' overall ratings
   double min_rating = 0.0;
 };
