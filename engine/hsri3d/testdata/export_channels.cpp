@@ -21,10 +21,8 @@ std::string code(char position, const char* location, const char* dimension, cha
   return fmt::format("1{}{}{}{}0", position, location, dimension, direction);
 }
 
-}  // namespace
-
-std::vector<ExportSpec> export_specs(char p) {
-  std::vector<ExportSpec> s;
+// Linear and angular accelerations of the head, torso, legs and vehicle.
+void add_acceleration_specs(char p, std::vector<ExportSpec>& s) {
   const char xyz[3] = {'X', 'Y', 'Z'};
   const char* axis_name[3] = {"X", "Y", "Z"};
   // Head and chest (torso c.g.) accelerations in segment axes: the injury channels 202-209.
@@ -83,6 +81,11 @@ std::vector<ExportSpec> export_specs(char p) {
   s.push_back({code(p, "HEAD000000", "AA", 'Y'), "Head angular acceleration about j2 (head axes)",
                "head_pitch_angular_accel", "rad/(s*s)", 1.0, 1000, "local",
                [](const StepSample& q) { return q.head_angular_acceleration_b.y(); }});
+}
+
+// Relative angles, joint moments, belt forces and contact forces.
+void add_joint_belt_contact_specs(char p, std::vector<ExportSpec>& s) {
+  const char xyz[3] = {'X', 'Y', 'Z'};
   // Relative Euler angles (Table 12): head to torso at the neck, legs to torso at the hip;
   // roll about X, pitch about Y, yaw about Z.
   const char* angle_keys[3] = {"roll", "pitch", "yaw"};
@@ -134,6 +137,14 @@ std::vector<ExportSpec> export_specs(char p) {
                600,
                "local",
                {}});
+}
+
+}  // namespace
+
+std::vector<ExportSpec> export_specs(char p) {
+  std::vector<ExportSpec> s;
+  add_acceleration_specs(p, s);
+  add_joint_belt_contact_specs(p, s);
   return s;
 }
 
