@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 using namespace hsri3d;
 using namespace hsri3d::correlation;
@@ -165,4 +167,25 @@ TEST(Iso18571, BadIntervalsAreRefused) {
   } catch (const RatingError& e) {
     EXPECT_NE(std::string(e.what()).find("not covered"), std::string::npos);
   }
+}
+
+// The same rating computed independently (scripts/iso18571_reference.py, plain Python from the
+// definitions): a pulse against a copy 2.3 ms late, 10 % larger, with a 400 Hz ripple.
+double distorted(double t) { return 1.1 * pulse(t - 0.0023) + 0.8 * std::sin(2 * kPi * 400 * t); }
+
+TEST(Iso18571, AgreesWithAnIndependentComputation) {
+  std::ifstream in(std::string(HSRI3D_SOURCE_DIR) +
+                   "/tests/fixtures/correlation/iso18571_case.json");
+  ASSERT_TRUE(in) << "fixture missing";
+  const nlohmann::json ref = nlohmann::json::parse(in);
+  const Iso18571Rating r = rate_iso18571(sampled(pulse), sampled(distorted), kNaN, kNaN);
+  EXPECT_EQ(r.shift_samples, ref["shift_samples"].get<long>());
+  EXPECT_NEAR(r.corridor, ref["corridor"].get<double>(), 1e-12);
+  EXPECT_NEAR(r.phase, ref["phase"].get<double>(), 1e-12);
+  EXPECT_NEAR(r.magnitude_error, ref["magnitude_error"].get<double>(), 1e-12);
+  EXPECT_NEAR(r.magnitude, ref["magnitude"].get<double>(), 1e-12);
+  EXPECT_NEAR(r.slope_error, ref["slope_error"].get<double>(), 1e-12);
+  EXPECT_NEAR(r.slope, ref["slope"].get<double>(), 1e-12);
+  EXPECT_NEAR(r.rating, ref["rating"].get<double>(), 1e-12);
+  EXPECT_EQ(r.grade, Grade::Good);  // 0.841
 }
