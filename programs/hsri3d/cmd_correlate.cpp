@@ -17,6 +17,7 @@
 #include "hsri3d/report/report.h"
 #include "hsri3d/testdata/export_channels.h"
 #include "run_input.h"
+#include "test_comparison.h"
 
 namespace hsri3d::cli {
 namespace {
@@ -53,45 +54,24 @@ void run(const CorrelateArgs& a) {
       fail(e.what(), 2);
     }
   }
-  testdata::TestData test;
-  std::vector<correlation::ChannelPair> pairs;
-  try {
-    test = testdata::read_test_data(a.test);
-    if (!a.map.empty()) pairs = correlation::read_mapping(a.map);
-  } catch (const testdata::TestDataError& e) {
-    fail(e.what(), 2);
-  }
+  TestComparison tc;
+  tc.test = a.test;
+  tc.map = a.map;
+  tc.position = a.position.empty() ? '1' : a.position[0];
+  tc.options.t_start = a.start;
+  tc.options.t_end = a.end;
+  tc.options.match_filter = !a.no_match_filter;
+  if (!a.map.empty() && !std::filesystem::is_regular_file(a.map))
+    fail("--map " + a.map + ": no such file", 2);
+  const testdata::TestData test = read_test_or_fail(a.test);
   if (a.summary && std::filesystem::path(a.run).extension() != ".json")
     fail("--summary: RUN must be the run's JSON summary (run.json), where the ratings go", 2);
   RunInput in = load_run_input(a.run, a.deck_number);
   if (!a.report.empty() && !in.run)
     fail("-o/--report: the HTML report needs RUN to be a deck (it shows the motion)", 2);
-  testdata::ExportOptions eo;
-  eo.position = a.position.empty() ? '1' : a.position[0];
-  correlation::CorrelationOptions co;
-  co.t_start = a.start;
-  co.t_end = a.end;
-  co.match_filter = !a.no_match_filter;
-  correlation::Correlation result;
-  try {
-    const auto ours = testdata::export_channels(in.table, in.run ? &*in.run : nullptr, eo);
-    if (pairs.empty()) {
-      pairs = correlation::default_mapping(ours, test);
-      co.skip_unratable = true;
-    }
-    if (pairs.empty())
-      fail(fmt::format("{}: no test channel's ISO code matches one of ours; give --map FILE "
-                       "(docs/test-data.md lists our codes)",
-                       a.test),
-           2);
-    result = correlation::correlate(ours, test, pairs, co);
-    for (const auto& s : result.skipped) std::cerr << "hsri3d: not rated: " << s.reason << '\n';
-    if (result.channels.empty()) fail(a.test + ": no pair could be rated", 2);
-  } catch (const testdata::TestDataError& e) {
-    fail(e.what(), 2);
-  } catch (const correlation::RatingError& e) {
-    fail(e.what(), 2);
-  }
+  const correlation::Correlation result =
+      rate_against_test(in.table, in.run ? &*in.run : nullptr, test, tc);
+  const correlation::CorrelationOptions& co = tc.options;
   print_table(result);
   if (!a.json.empty())
     write_file_atomically(a.json, correlation_to_json(result, co).dump(2) + "\n");

@@ -11,6 +11,7 @@
 #include "hsri3d/picture/plot.h"
 #include "hsri3d/report/report.h"
 #include "hsri3d/simulation/simulate.h"
+#include "test_comparison.h"
 
 namespace fs = std::filesystem;
 
@@ -25,6 +26,8 @@ struct ReportArgs {
   std::string bundle;
   std::string plots_dir;
   double omega = 3.0;
+  std::string test;  // ISO-MME data set or CSV: overlaid with ISO/TS 18571 ratings
+  std::string map;
 };
 
 void run(const ReportArgs& a) {
@@ -53,7 +56,16 @@ void run(const ReportArgs& a) {
   }
   if (!a.reference_dir.empty() && !fs::is_directory(a.reference_dir))
     fail("--reference " + a.reference_dir + ": not a folder", 2);
+  testdata::TestData test;
+  if (!a.test.empty()) test = read_test_or_fail(a.test);
   const RunResult result = simulate(set.decks[a.deck_number - 1]);
+  if (!a.test.empty()) {
+    TestComparison tc;
+    tc.test = a.test;
+    tc.map = a.map;
+    const auto rated = rate_against_test(tabulate(result), &result, test, tc);
+    options.correlation = correlation::correlation_to_json(rated, tc.options, true);
+  }
   const nlohmann::json injury = injury_to_json(evaluate_injury(result));
   const std::string out = a.output.empty() ? fs::path(a.deck).stem().string() + ".html" : a.output;
   report::write_report(out, result, injury, options);
@@ -86,6 +98,9 @@ const RegisterCommand reg([](CLI::App& app) {
   sub->add_option("--bundle", args->bundle,
                   "Front-end bundle (default: web/dist/report.bundle.js)");
   sub->add_option("--plots", args->plots_dir, "Also write every chart as SVG and PNG here");
+  sub->add_option("--test", args->test,
+                  "Test data (ISO-MME data set or CSV) to overlay, rated by ISO/TS 18571");
+  sub->add_option("--map", args->map, "Mapping file of --test: \"OURS = TEST\" per line");
   sub->add_option("--omega", args->omega, "Stick-figure cross-bar length OMEGA (in, default 3)")
       ->check(CLI::PositiveNumber);
   sub->callback([args] { run(*args); });

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/output/results_csv.h"
@@ -183,4 +184,29 @@ TEST(CorrelateProgram, BadDataSetExitsTwoNamingTheFile) {
   EXPECT_NE(out.find("a045-test.chn:7: channel 5 is listed but its file"), std::string::npos)
       << out;
   EXPECT_EQ(test::run_program("correlate '" + kDeck + "' /no/such/set", out), 2);
+}
+
+TEST(ReportProgram, TestCurvesOverlaidWithTheirRatings) {
+  if (!fs::exists(std::string(HSRI3D_SOURCE_DIR) + "/web/dist/report.bundle.js"))
+    GTEST_SKIP() << "web bundle not built: cd web && npm ci && npm run build";
+  const fs::path dir = scratch("report");
+  const std::string html = (dir / "a045.html").string();
+  std::string out;
+  ASSERT_EQ(
+      test::run_program("report '" + kDeck + "' -o '" + html + "' --test '" + kTest + "'", out), 0)
+      << out;
+  std::ifstream in(html);
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string page = s.str();
+  EXPECT_NE(page.find("<table id=\"ratings\">"), std::string::npos);
+  EXPECT_NE(page.find("Mean rating 0.97"), std::string::npos);
+  EXPECT_NE(page.find("\"group\":\"Test comparison (ISO/TS 18571)\""), std::string::npos);
+  // correlate -o writes the same page.
+  const std::string html2 = (dir / "b.html").string();
+  ASSERT_EQ(test::run_program("correlate '" + kDeck + "' '" + kTest + "' -o '" + html2 + "'", out),
+            0)
+      << out;
+  EXPECT_TRUE(fs::exists(html2));
+  EXPECT_EQ(test::run_program("report '" + kDeck + "' -o '" + html + "' --test /no/such", out), 2);
 }
