@@ -70,8 +70,8 @@ class ExitCodes : public ::testing::Test {
 };
 fs::path ExitCodes::dir;
 
-const std::vector<std::string> kSubcommands = {"run",    "check",   "query", "picture",
-                                               "report", "compare", "injury"};
+const std::vector<std::string> kSubcommands = {
+    "run", "check", "query", "picture", "report", "compare", "injury", "export mme", "correlate"};
 
 TEST_F(ExitCodes, HelpAndVersionAreDone) {
   EXPECT_EQ(code("--version"), 0);
@@ -91,6 +91,9 @@ TEST_F(ExitCodes, MissingFilesAreBadInput) {
   for (const auto& s : {"run", "check", "query", "picture", "report", "injury"})
     EXPECT_EQ(code(std::string(s) + " " + none), 2) << s;
   EXPECT_EQ(code("compare " + none + " --reference " + kReference), 2);
+  EXPECT_EQ(code("export mme " + none + " -o " + path("mme-none")), 2);
+  EXPECT_EQ(code("correlate " + none + " " + kSource + "/examples/a045-test"), 2);
+  EXPECT_EQ(code("correlate " + kDeck + " " + none), 2);
   EXPECT_EQ(code("compare " + kDeck + " --reference " + none), 2);
 }
 
@@ -116,6 +119,8 @@ TEST_F(ExitCodes, WorkDoneIsZero) {
             0);
   EXPECT_EQ(code("injury " + kDeck), 0);
   EXPECT_EQ(code("compare " + kDeck + " --reference " + kReference), 0);
+  EXPECT_EQ(code("export mme " + path("a045.json") + " -o " + path("mme")), 0);
+  EXPECT_EQ(code("correlate " + path("a045.json") + " " + kSource + "/examples/a045-test"), 0);
 }
 
 TEST_F(ExitCodes, TheReportIsDone) {
@@ -139,6 +144,7 @@ TEST_F(ExitCodes, ARunStoppedByAFatalErrorIsThree) {
   EXPECT_TRUE(fs::exists(path("fatal") + "/fatal.json"));
   EXPECT_EQ(code("injury " + path("fatal.deck")), 3);
   EXPECT_EQ(code("compare " + path("fatal.deck") + " --reference " + kReference), 3);
+  EXPECT_EQ(code("export mme " + path("fatal.deck") + " -o " + path("fatal-mme")), 3);
 }
 
 TEST_F(ExitCodes, AnAgreementBelowTheGateIsFour) {
@@ -146,6 +152,10 @@ TEST_F(ExitCodes, AnAgreementBelowTheGateIsFour) {
   EXPECT_EQ(code("compare " + kDeck + " --reference " + kReference + " --min-within-one 0.95"), 0);
   EXPECT_EQ(code("compare " + kDeck + " --reference " + kReference + " --min-within-one 0.96"), 4);
   EXPECT_EQ(code("compare " + kDeck + " --reference " + kReference + " --min-within-five 0.99"), 4);
+  // Rated against the data set made from the report's tables: every pair above 0.8.
+  const std::string test = kSource + "/examples/a045-test";
+  EXPECT_EQ(code("correlate " + path("a045.json") + " " + test + " --min-rating 0.8"), 0);
+  EXPECT_EQ(code("correlate " + path("a045.json") + " " + test + " --min-rating 0.999"), 4);
 }
 
 }  // namespace
