@@ -12,10 +12,21 @@ endif()
 option(HSRI3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HSRI3D_TESTS "Build the tests" ON)
 option(HSRI3D_BENCH "Build the benchmarks" ON)
+# libFuzzer targets (fuzz/, docs/reliability.md): needs clang; the engine is compiled with
+# coverage instrumentation and ASan+UBSan, each target links libFuzzer's main.
+option(HSRI3D_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Werror)
 if(HSRI3D_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HSRI3D_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HSRI3D_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -116,6 +127,10 @@ if(HSRI3D_TESTS)
       endif()
     endif()
   endforeach()
+endif()
+
+if(HSRI3D_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(HSRI3D_BENCH)

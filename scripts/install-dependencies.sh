@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what hsri3d needs on a fresh Debian machine (Debian's packages only).
-#   --tests  also what the tests need (GoogleTest, Google Benchmark, Chromium for the report test)
+#   --tests  also what the tests need (GoogleTest, Google Benchmark, Chromium for the report test,
+#            clang with its libFuzzer and sanitizer runtimes for scripts/fuzz.sh)
 set -euo pipefail
 packages=(cmake g++ make pkg-config libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev
           libcairo2-dev libgif-dev libgtest-dev libgmock-dev libbenchmark-dev clang-format)
@@ -9,7 +10,7 @@ packages=(cmake g++ make pkg-config libeigen3-dev libfmt-dev nlohmann-json3-dev 
 command -v node > /dev/null || packages+=(nodejs)
 command -v npm > /dev/null || packages+=(npm)
 if [[ "${1:-}" == "--tests" ]]; then
-  packages+=(chromium)
+  packages+=(chromium clang libclang-rt-dev)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Set up, build and pass the tests: the normal build and an ASan+UBSan build of the same tests.
+# Set up, build and pass the tests: the normal build, an ASan+UBSan build of the same tests, and
+# every reader fuzzed for 30 s (scripts/fuzz.sh, docs/reliability.md).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-dependencies.sh" --tests
@@ -18,4 +19,6 @@ phase "sanitizer build"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions="$root/tests/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build-sanitize" --output-on-failure -j"$jobs"
+phase "fuzzing (30 s per target)"
+"$root/scripts/fuzz.sh" 30
 phase "done"

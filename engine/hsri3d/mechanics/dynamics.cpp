@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hsri3d/simulation/finite_check.h"
+
 namespace hsri3d {
 
 OccupantDynamics::OccupantDynamics(const Model& model, bool literal_negative_force_rule,
@@ -128,9 +130,7 @@ void OccupantDynamics::evaluate(double t, const Vec12& z, const Vec12& zd, bool 
                                          "DEFINITE (CHECK MASSES AND MOMENTS OF INERTIA)",
                                          t));
   ev.zdd = llt.solve(Q);
-  if (!ev.zdd.allFinite())
-    throw SimulationError(
-        t, fmt::format("AT TIME = {:8.4f} FATAL ERROR, ACCELERATIONS NOT FINITE", t));
+  require_finite_accelerations(t, ev.zdd, ev.QG, ev.QT, ev.QC, ev.QB, ev.QJ);
   if (debug_ && debug_->on(12, 1)) {
     debug_->line(12, -1, ev.QG.data(), kDof);
     debug_->line(12, -1, ev.QT.data(), kDof);

@@ -9,11 +9,16 @@ namespace hsri3d {
 
 namespace {
 
-// Text for values that have no digits (a run that went wrong must still print its pages).
+constexpr int kNoDigitsWidth = 24;
+
+// A value that has no digits prints as a value too wide for its field: asterisks, as FORTRAN
+// does (docs/reliability.md). A run stops before its state is not finite
+// (simulation/finite_check.h), so only a quantity derived after the run could get here; the
+// pages never carry "NAN" or "INF". The text is wider than every printed field, so that
+// right_justify() fills the field with asterisks.
 std::optional<std::string> non_finite(double value) {
-  if (std::isnan(value)) return std::string("NAN");
-  if (std::isinf(value)) return std::string(value < 0 ? "-INF" : "INF");
-  return std::nullopt;
+  if (std::isfinite(value)) return std::nullopt;
+  return std::string(kNoDigitsWidth, '*');
 }
 
 // The report prints an exact zero as "0.0" (or "0." in an F field without decimals) in every

@@ -9,7 +9,8 @@
 //   E fields (Ew.4): "-0.2154E 00", "0.1000E-06"; the report's line printer writes a blank for a
 //     positive exponent sign ("E 00"); the modern spelling is "E+00". The letter may be D (Table 9
 //     prints the program controls as "0.5000D 01"). Exact zero prints "0.0".
-//   A value too wide for its field fills it with asterisks, as FORTRAN does.
+//   A value too wide for its field fills it with asterisks, as FORTRAN does; so does a value that
+//   is not finite (the pages never carry NAN or INF).
 
 #include <optional>
 #include <string>

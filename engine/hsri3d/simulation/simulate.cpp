@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <ctime>
+#include <optional>
 
 #include "hsri3d/integration/integrator.h"
 #include "hsri3d/mechanics/dynamics.h"
+#include "hsri3d/simulation/finite_check.h"
 
 namespace hsri3d {
 
@@ -22,17 +24,24 @@ RunResult simulate(const Model& model, const RunOptions& options) {
   // of the print step give a PrintPoint. A point established again (a starter's improvement)
   // replaces its first recording.
   dynamics.set_on_establish([&](const Evaluation& ev) {
+    StepSample sample = dynamics.step_sample();
+    const double k = std::round(ev.t / dt_print);
+    std::optional<PrintPoint> point;
+    if (std::abs(ev.t - k * dt_print) <= eps && ev.t <= t_max + eps) {
+      point = dynamics.print_point();
+      point->time = k * dt_print;
+    }
+    // Nothing that is not finite is recorded: the run stops here, keeping the steps before.
+    require_finite_step(ev.t, ev.z, ev.zd, ev.zdd, sample, point ? &*point : nullptr);
     result.stop_time = ev.t;
     if (options.record_steps) {
       if (!result.steps.empty() && std::abs(result.steps.back().time - ev.t) <= eps)
-        result.steps.back() = dynamics.step_sample();
+        result.steps.back() = std::move(sample);
       else
-        result.steps.push_back(dynamics.step_sample());
+        result.steps.push_back(std::move(sample));
     }
-    const double k = std::round(ev.t / dt_print);
-    if (std::abs(ev.t - k * dt_print) <= eps && ev.t <= t_max + eps) {
-      PrintPoint p = dynamics.print_point();
-      p.time = k * dt_print;
+    if (point) {
+      PrintPoint& p = *point;
       if (!result.points.empty() && std::abs(result.points.back().time - p.time) <= eps) {
         result.points.back() = std::move(p);
       } else {

@@ -1,0 +1,170 @@
+#pragma once
+// Numbers that cannot become NaN or infinite unnoticed (docs/reliability.md). Every established
+// step is checked here before it is recorded: the generalized coordinates, velocities and
+// accelerations, and every quantity the step's StepSample and PrintPoint carry into the outputs.
+// The first one that is not finite stops the run with a fatal error in the style of Table 19,
+//
+//   AT TIME = [time XX.XXXX] FATAL ERROR, STATE NOT FINITE: [quantity]
+//
+// at the step where it happened; the run keeps what it established before (simulate.h), so no
+// output file is ever given a NaN or an infinity. Table 19 has no such message (the 1971 program
+// printed whatever the line printer made of the bits); the name is hsri3d's.
+//
+// The right-hand side (ACCEL) checks its own result with require_finite_accelerations(), so that
+// a trial evaluation that overflows names the force element at fault.
+//
+// Header-only: used by mechanics/ (ACCEL) and simulation/ (the run) alike.
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <string>
+#include <string_view>
+
+#include "hsri3d/integration/second_order_system.h"
+#include "hsri3d/simulation/time_history.h"
+
+namespace hsri3d {
+
+inline constexpr const char* kNonFiniteStateMessage = "FATAL ERROR, STATE NOT FINITE";
+
+// The named fatal error of a state that is no longer finite.
+class NonFiniteStateError : public SimulationError {
+ public:
+  NonFiniteStateError(double t, const std::string& quantity)
+      : SimulationError(
+            t, fmt::format("AT TIME = {:8.4f} {}: {}", t, kNonFiniteStateMessage, quantity)),
+        quantity_(quantity) {}
+  const std::string& quantity() const { return quantity_; }
+
+ private:
+  std::string quantity_;
+};
+
+namespace finite_check {
+
+// Collects the name of the first quantity that is not finite. A name is made of two pieces and
+// an index ("HEAD" " ACCELERATION" (2)), put together only when something is found, so that the
+// check of a finite step costs no allocation.
+class Finder {
+ public:
+  bool found() const { return !first_.empty(); }
+  const std::string& first() const { return first_; }
+
+  void value(double v, std::string_view a, std::string_view b = {}, int index = 0) {
+    if (found() || std::isfinite(v)) return;
+    first_ = std::string(a) + std::string(b);
+    if (index > 0) first_ += fmt::format("({})", index);
+  }
+  // A vector (Eigen) or an array, its elements numbered from 1.
+  template <typename V>
+  void vector(const V& v, std::string_view a, std::string_view b = {}) {
+    for (int i = 0; i < static_cast<int>(v.size()) && !found(); ++i) value(v[i], a, b, i + 1);
+  }
+
+ private:
+  std::string first_;
+};
+
+inline void add(Finder& f, const StepSample& s) {
+  f.value(s.time, "STEP TIME");
+  f.vector(s.head_acceleration, "HEAD ACCELERATION");
+  f.vector(s.head_acceleration_b, "HEAD ACCELERATION (HEAD AXES)");
+  f.vector(s.chest_acceleration_b, "CHEST ACCELERATION (TORSO AXES)");
+  f.vector(s.head_angular_acceleration_b, "HEAD ANGULAR ACCELERATION");
+  f.vector(s.head_angle_accelerations, "HEAD EULER ANGLE ACCELERATION");
+  f.value(s.chest_force, "CHEST FORCE");
+  f.vector(s.ellipsoid_force, "ELLIPSOID FORCE");
+  f.vector(s.belt_force, "BELT FORCE");
+  f.vector(s.relative_angles[0], "NECK RELATIVE ANGLE");
+  f.vector(s.relative_angles[1], "HIP RELATIVE ANGLE");
+}
+
+inline void add(Finder& f, const PrintPoint& p) {
+  f.value(p.time, "PRINT TIME");
+  f.vector(p.vehicle.displacement, "VEHICLE DISPLACEMENT");
+  f.vector(p.vehicle.velocity, "VEHICLE VELOCITY");
+  f.vector(p.vehicle.acceleration, "VEHICLE ACCELERATION");
+  for (int s = 0; s < kSegments && !f.found(); ++s) {
+    const SegmentKinematics& k = p.segments[s];
+    const char* seg = segment_name(static_cast<Segment>(s));
+    f.vector(k.position_v, seg, " POSITION (VEHICLE)");
+    f.vector(k.position, seg, " POSITION");
+    f.vector(k.velocity, seg, " VELOCITY");
+    f.vector(k.acceleration, seg, " ACCELERATION");
+    f.vector(k.angles, seg, " ANGLE");
+    f.vector(k.angle_rates, seg, " ANGLE RATE");
+    f.vector(k.angle_accelerations, seg, " ANGLE ACCELERATION");
+    f.vector(k.angular_velocity_b, seg, " ANGULAR VELOCITY");
+    f.vector(k.angular_acceleration_b, seg, " ANGULAR ACCELERATION");
+  }
+  for (int b = 0; b < kBeltSegments && !f.found(); ++b) {
+    const BeltState& s = p.belts[b];
+    static constexpr const char* belt_names[kBeltSegments] = {"BELT 1", "BELT 2", "BELT 3",
+                                                              "BELT 4"};
+    const char* belt = belt_names[b];
+    f.value(s.force, belt, " FORCE");
+    f.value(s.deflection, belt, " DEFLECTION");
+    f.value(s.rate, belt, " RATE");
+    f.value(s.length, belt, " LENGTH");
+    f.vector(s.direction_angles, belt, " DIRECTION ANGLE");
+    f.vector(s.anchor, belt, " ANCHOR");
+    f.vector(s.attachment, belt, " ATTACHMENT");
+  }
+  for (int j = 0; j < 2 && !f.found(); ++j) {
+    const JointState& s = p.joints[j];
+    const char* joint = j == 0 ? "NECK" : "HIP";
+    f.vector(s.relative_angles, joint, " RELATIVE ANGLE");
+    f.vector(s.relative_rates, joint, " RELATIVE RATE");
+    f.vector(s.elastic_moment, joint, " ELASTIC MOMENT");
+    f.vector(s.stop_moment, joint, " STOP MOMENT");
+  }
+  f.vector(p.hip_position_v, "HIP POSITION (VEHICLE)");
+  for (const InteractionState& i : p.interactions) {
+    const double values[] = {i.force,     i.deflection,    i.rate,       i.impact_x,
+                             i.impact_y,  i.effectiveness, i.point.x(),  i.point.y(),
+                             i.point.z(), i.normal.x(),    i.normal.y(), i.normal.z()};
+    for (double v : values)
+      if (!std::isfinite(v)) {
+        f.value(v, fmt::format("ELLIPSOID {} CONTACT {} INTERACTION", i.ellipsoid, i.contact));
+        return;
+      }
+  }
+  f.vector(p.energy.translational, "TRANSLATIONAL KINETIC ENERGY");
+  f.vector(p.energy.rotational, "ROTATIONAL KINETIC ENERGY");
+}
+
+}  // namespace finite_check
+
+// The check of one established step, before anything of it is recorded: its state (z, zd, zdd)
+// and what it gives the outputs (the step sample; the print point when the step is on a print
+// time, else nullptr). Throws NonFiniteStateError naming the first quantity that is not finite.
+template <typename V>
+void require_finite_step(double t, const V& z, const V& zd, const V& zdd, const StepSample& sample,
+                         const PrintPoint* point) {
+  finite_check::Finder f;
+  f.value(t, "TIME");
+  f.vector(z, "GENERALIZED COORDINATE");
+  f.vector(zd, "GENERALIZED VELOCITY");
+  f.vector(zdd, "GENERALIZED ACCELERATION");
+  finite_check::add(f, sample);
+  if (point) finite_check::add(f, *point);
+  if (f.found()) throw NonFiniteStateError(t, f.first());
+}
+
+// The right-hand side's result (ACCEL, 2.2.3): the accelerations and the generalized forces they
+// came from, each force element's share named (gravity, velocity terms, contacts, belts, joints).
+template <typename V>
+void require_finite_accelerations(double t, const V& zdd, const V& QG, const V& QT, const V& QC,
+                                  const V& QB, const V& QJ) {
+  finite_check::Finder f;
+  f.vector(QG, "GRAVITY FORCE");
+  f.vector(QT, "VELOCITY-PRODUCT FORCE");
+  f.vector(QC, "CONTACT FORCE");
+  f.vector(QB, "BELT FORCE");
+  f.vector(QJ, "JOINT FORCE");
+  f.vector(zdd, "GENERALIZED ACCELERATION");
+  if (f.found()) throw NonFiniteStateError(t, f.first());
+}
+
+}  // namespace hsri3d
