@@ -54,11 +54,19 @@ run_target() {
     -print_final_stats=1 -artifact_prefix="$out/$t/crashes/" \
     "$corpus" "$seed_dir" > "$out/$t/log.txt" 2>&1
 }
+# The figures of a run from libFuzzer's log: executions, and the last status line's coverage
+# (cov: edges reached) and features (ft:) and corpus size.
+figures() {
+  local runs last
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$1" | grep -o '[0-9]*$' || echo 0)
+  last=$(grep -E '^#[0-9]+' "$1" | grep -o 'cov: [0-9]* ft: [0-9]* corp: [0-9]*' | tail -1)
+  echo "$runs executions in ${seconds} s, ${last:-no status line}"
+}
 status=0
 running=0
 for t in "${targets[@]}"; do
   [[ -n "${seeds[$t]:-}" ]] || { echo "fuzz.sh: no target '$t'" >&2; exit 2; }
-  ( run_target "$t" && echo "fuzz: $t: ok ($(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$out/$t/log.txt" | grep -o '[0-9]*$') runs)" \
+  ( run_target "$t" && echo "fuzz: $t: ok, $(figures "$out/$t/log.txt")" \
       || { echo "fuzz: $t: FAILED - inputs in $out/$t/crashes/, log $out/$t/log.txt"; \
            grep -m5 -E "ERROR|finding|SUMMARY" "$out/$t/log.txt" || true; exit 1; } ) &
   running=$((running + 1))

@@ -149,8 +149,16 @@ ResultsFile read_results_json(const std::string& path) {
         version, HSRI3D_VERSION, kResultsFormatVersion));
   try {
     const auto& th = j.at("time_history");
-    fs::path csv = fs::path(path).parent_path() / th.at("file").get<std::string>();
-    if (!fs::exists(csv))
+    // The writer names the CSV beside the JSON by its file name alone; anything else (a folder,
+    // a path elsewhere) is refused rather than followed, so that a results file cannot make the
+    // reader open other files (docs/reliability.md).
+    const std::string file = th.at("file").get<std::string>();
+    if (file.empty() || file == "." || file == ".." || fs::path(file).has_parent_path())
+      throw ResultsError(fmt::format(
+          "'{}' names its time histories '{}': expected the file name of the CSV beside it", path,
+          file));
+    fs::path csv = fs::path(path).parent_path() / file;
+    if (!fs::is_regular_file(csv))
       throw ResultsError(fmt::format("'{}' names its time histories '{}', which does not exist",
                                      path, csv.string()));
     ResultsFile t = read_results_csv(csv.string());
