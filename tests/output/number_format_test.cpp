@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -74,6 +75,19 @@ TEST(Justify, RightLeftCenterAndOverflow) {
   EXPECT_EQ(left_justify("HEAD", 6), "HEAD  ");
   EXPECT_EQ(center("YAW", 9), "   YAW   ");
   EXPECT_EQ(center("ROLL", 9), "  ROLL   ");
+}
+
+TEST(Justify, AValueThatIsNotFinitePrintsAsAFullFieldOfAsterisks) {
+  // The pages never carry NAN or INF (docs/reliability.md): as a value too wide for its field.
+  const double values[] = {std::numeric_limits<double>::quiet_NaN(),
+                           std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()};
+  for (double v : values) {
+    EXPECT_EQ(right_justify(format_fixed(v, 2), 10), "**********");
+    EXPECT_EQ(right_justify(format_exponent(v, 4), 12), "************");
+    EXPECT_EQ(right_justify(NumberFormat::fixed(3).format(v), 21), std::string(21, '*'));
+  }
+  EXPECT_EQ(right_justify(format_fixed(1.5, 2), 10), "      1.50");  // finite values unchanged
 }
 
 TEST(NumberFormat, LastDigitUnit) {
