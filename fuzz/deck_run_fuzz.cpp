@@ -73,7 +73,11 @@ void run_one(hsri3d::Model model) {
   hsri3d::RunOptions options;
   options.on_print_point = movie.callback();
   const hsri3d::RunResult run = hsri3d::simulate(model, options);
-  if (!run.completed && run.stop_reason.empty()) finding("a run that stopped without a reason");
+  // A stopped run names its reason with one of Table 19's messages (or hsri3d's additions in
+  // its style, all "FATAL ERROR, ...").
+  if (!run.completed && run.stop_reason.find("FATAL ERROR") == std::string::npos &&
+      run.stop_reason.find("RUN TIME LIMIT EXCEED") == std::string::npos)
+    finding("a run that stopped without a named fatal error: '" + run.stop_reason + "'");
   if (run.completed && !run.stop_reason.empty()) finding("a completed run with a stop reason");
   if (!std::isfinite(run.stop_time)) finding("a run's stop time is not finite");
   check_text("the movie file", movie_text.str());
