@@ -8,6 +8,7 @@
 #include "fuzz_common.h"
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/injury/injury.h"
+#include "hsri3d/output/injury_pages.h"
 #include "hsri3d/output/movie_file.h"
 #include "hsri3d/output/page.h"
 #include "hsri3d/output/printed_input.h"

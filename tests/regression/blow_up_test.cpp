@@ -14,6 +14,7 @@
 
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/injury/injury.h"
+#include "hsri3d/output/injury_pages.h"
 #include "hsri3d/output/page.h"
 #include "hsri3d/output/printed_input.h"
 #include "hsri3d/output/printed_output.h"
