@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.22)
 project(hsri3d VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)  # the installation layout (cmake/install.cmake)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -30,7 +31,9 @@ find_package(GIF REQUIRED)
 # The engine: one folder per part of the report's system, each its own static library so that
 # a part builds and tests on its own; hsri3d_engine is all of them.
 add_library(hsri3d_model INTERFACE)
-target_include_directories(hsri3d_model INTERFACE engine ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(hsri3d_model INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/engine> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hsri3d_model INTERFACE Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(hsri3d_model INTERFACE HSRI3D_VERSION="${PROJECT_VERSION}")
 
@@ -78,6 +81,11 @@ target_link_libraries(hsri3d_engine INTERFACE ${HSRI3D_PART_TARGETS})
 # The HTML report's front end (charts, 3D view) is bundled at build time from web/ (npm);
 # the bundle is embedded into the program so that a report needs nothing at view time.
 set(HSRI3D_WEB_BUNDLE "${CMAKE_SOURCE_DIR}/web/dist/report.bundle.js" CACHE FILEPATH "Bundled report front end")
+# Installed, it lies in <prefix>/share/hsri3d, where an installed program finds it from its own
+# folder (report.cpp, docs/install.md).
+set(HSRI3D_INSTALL_WEB_BUNDLE "${CMAKE_INSTALL_DATADIR}/hsri3d/report.bundle.js")
+file(RELATIVE_PATH HSRI3D_INSTALLED_WEB_BUNDLE_FROM_BIN
+  "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${HSRI3D_INSTALL_WEB_BUNDLE}")
 configure_file(engine/hsri3d/report/web_bundle_path.h.in ${CMAKE_BINARY_DIR}/generated/hsri3d_web_bundle_path.h @ONLY)
 
 file(GLOB HSRI3D_PROGRAM_SOURCES CONFIGURE_DEPENDS programs/hsri3d/*.cpp)
@@ -127,3 +135,9 @@ if(HSRI3D_BENCH)
     target_compile_definitions(hsri3d_bench PRIVATE HSRI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
 endif()
+
+# Installation (program, engine library and headers, CMake package, front-end bundle, man pages),
+# its test, and the Debian package: docs/install.md.
+include(cmake/install.cmake)
+include(cmake/man_pages.cmake)
+include(cmake/package.cmake)

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Builds hsri3d into build/ (and the report's front end into web/dist from npm).
 #   build.sh [build-dir] [extra cmake arguments...]
+# HSRI3D_BUILD_TARGETS="t1 t2" builds only those targets (scripts/run-sample.sh: hsri3d alone);
+# unset, everything (program, man pages, tests, benchmarks).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 dir="${1:-$root/build}"
@@ -16,4 +18,6 @@ command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$root" -B "$dir" -G "Unix Makefiles" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
   -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" "$@" > "$dir.configure.log" 2>&1 \
   || { cat "$dir.configure.log"; exit 1; }
-cmake --build "$dir" -j"$(nproc)"
+targets=()
+for t in ${HSRI3D_BUILD_TARGETS:-}; do targets+=(--target "$t"); done
+cmake --build "$dir" -j"$(nproc)" "${targets[@]}"

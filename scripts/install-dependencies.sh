@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # Installs what hsri3d needs on a fresh Debian machine (Debian's packages only).
-#   --tests  also what the tests need (GoogleTest, Google Benchmark, Chromium for the report test)
+#   --tests  also what the tests need (GoogleTest, Google Benchmark, Chromium for the report test,
+#            dpkg-dev for the Debian package test)
 set -euo pipefail
 packages=(cmake g++ make pkg-config libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev
-          libcairo2-dev libgif-dev libgtest-dev libgmock-dev libbenchmark-dev clang-format)
+          libcairo2-dev libgif-dev libgtest-dev libgmock-dev libbenchmark-dev clang-format
+          help2man)
 # Node.js and npm (for bundling the report's front end): the machine's own when it has them
 # (a Node.js package that bundles npm conflicts with Debian's npm package).
 command -v node > /dev/null || packages+=(nodejs)
 command -v npm > /dev/null || packages+=(npm)
 if [[ "${1:-}" == "--tests" ]]; then
-  packages+=(chromium)
+  packages+=(chromium dpkg-dev)
 fi
 missing=()
 for p in "${packages[@]}"; do

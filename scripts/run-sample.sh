@@ -6,7 +6,9 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-dependencies.sh"
-"$root/scripts/build.sh" "$root/build"
+# Only the program: a first run does not wait for the tests, benchmarks and man pages, which
+# scripts/test.sh builds in the same folder with the same settings (docs/install.md).
+HSRI3D_BUILD_TARGETS=hsri3d "$root/scripts/build.sh" "$root/build"
 out="$root/out/a045"
 mkdir -p "$out"
 hsri3d="$root/build/hsri3d"

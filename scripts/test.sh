@@ -7,7 +7,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc)"
 phase() { echo "== $1 (${SECONDS} s since the start)"; }
 phase "normal build"
-"$root/scripts/build.sh" "$root/build"
+# Everything, whatever options the folder was configured with before.
+"$root/scripts/build.sh" "$root/build" -DHSRI3D_TESTS=ON -DHSRI3D_BENCH=ON
 phase "normal tests"
 ctest --test-dir "$root/build" --output-on-failure -j"$jobs"
 phase "sanitizer build"

@@ -2,9 +2,11 @@
 #include "hsri3d/report/report.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,16 +21,70 @@ namespace hsri3d::report {
 
 using nlohmann::json;
 
-std::string default_bundle_path() { return HSRI3D_WEB_BUNDLE_PATH; }
+namespace {
+
+namespace fs = std::filesystem;
+
+// The folder of the running program (Linux: /proc/self/exe); empty when it cannot be told.
+fs::path executable_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : exe.parent_path();
+}
+
+// True when `dir` is `root` or inside it (both made canonical as far as they exist).
+bool is_within(const fs::path& dir, const fs::path& root) {
+  std::error_code ec;
+  const fs::path d = fs::weakly_canonical(dir, ec);
+  if (ec) return false;
+  const fs::path r = fs::weakly_canonical(root, ec);
+  if (ec) return false;
+  const fs::path rel = d.lexically_relative(r);
+  return !rel.empty() && *rel.begin() != "..";
+}
+
+}  // namespace
+
+std::vector<std::string> bundle_candidates() {
+  std::vector<std::string> list;
+  if (const char* env = std::getenv("HSRI3D_WEB_BUNDLE"); env && *env) list.emplace_back(env);
+  const fs::path exe_dir = executable_dir();
+  // The build tree's programs and tests use the bundle npm builds into the source tree; a
+  // program anywhere else never reads the source tree, even when it is still on the disk.
+  if (!exe_dir.empty() && is_within(exe_dir, HSRI3D_BUILD_DIR))
+    list.emplace_back(HSRI3D_WEB_BUNDLE_PATH);
+  // An installed program: <prefix>/bin/hsri3d finds <prefix>/share/hsri3d/report.bundle.js,
+  // wherever the prefix was moved to.
+  if (!exe_dir.empty())
+    list.push_back((exe_dir / HSRI3D_INSTALLED_WEB_BUNDLE_FROM_BIN).lexically_normal().string());
+  // A user's own program linked against the installed library lives elsewhere: the prefix the
+  // build was configured for.
+  list.emplace_back(HSRI3D_INSTALLED_WEB_BUNDLE);
+  return list;
+}
+
+std::string default_bundle_path() {
+  const std::vector<std::string> list = bundle_candidates();
+  for (const auto& path : list)
+    if (fs::is_regular_file(path)) return path;
+  return list.front();
+}
 
 std::string load_web_bundle(const std::string& path_in) {
   const std::string path = path_in.empty() ? default_bundle_path() : path_in;
   std::ifstream in(path, std::ios::binary);
-  if (!in)
+  if (!in) {
+    if (!path_in.empty())
+      throw ReportError(fmt::format(
+          "the report front end is not built: {} is missing. Build it with: cd web && npm ci && "
+          "npm run build",
+          path));
     throw ReportError(fmt::format(
-        "the report front end is not built: {} is missing. Build it with: cd web && npm ci && npm "
-        "run build",
-        path));
+        "the report front end (report.bundle.js) is not found; looked for: {}. In a source "
+        "checkout build it with: cd web && npm ci && npm run build; an installed hsri3d has it "
+        "in <prefix>/{}; or name it with --bundle or the HSRI3D_WEB_BUNDLE environment variable",
+        fmt::join(bundle_candidates(), ", "), HSRI3D_INSTALL_WEB_BUNDLE));
+  }
   std::ostringstream s;
   s << in.rdbuf();
   if (s.str().empty())

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "hsri3d/simulation/time_history.h"
 
@@ -18,7 +19,7 @@ class ReportError : public std::runtime_error {
 };
 
 struct ReportOptions {
-  std::string bundle_path;           // empty: the bundle CMake knows (HSRI3D_WEB_BUNDLE)
+  std::string bundle_path;           // empty: default_bundle_path()
   std::string reference_dir;         // when set: overlay the printed values of these CSVs
   double omega = 3.0;                // in, stick-figure cross-bar length (report 5.1)
   std::string generator = "hsri3d";  // e.g. "hsri3d 0.1.0", written in the page footer
@@ -26,7 +27,11 @@ struct ReportOptions {
 
 // The bundle's text; throws ReportError naming the command that builds it when it is missing.
 std::string load_web_bundle(const std::string& path = {});
-// The path the build knows.
+// Where the bundle is looked for, in order (docs/install.md): the HSRI3D_WEB_BUNDLE environment
+// variable; the source tree's web/dist for a program of the build tree; <exe dir>/../share/hsri3d
+// for an installed program; the configured install prefix for a user's own program.
+std::vector<std::string> bundle_candidates();
+// The first candidate that exists, else the first candidate.
 std::string default_bundle_path();
 
 // The data the front end draws: {"title", "charts": [...], "motion": {...}}.
