@@ -97,7 +97,7 @@ if(HSRI3D_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  # A clone stands on its own: no tracked file may read the developers' ../shared library.
+  # A clone stands on its own: no tracked file may read the developers' shared library beside it.
   add_test(NAME standalone_clone COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-standalone.sh)
   # One test program per engine part: tests/<part>/*.cpp
   file(GLOB HSRI3D_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*)
