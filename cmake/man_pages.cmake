@@ -2,6 +2,11 @@
 # help2man from their --help at build time and installed with the program (docs/install.md).
 # The subcommands are the programs/hsri3d/cmd_<name>.cpp files; the install test checks that
 # every subcommand `hsri3d --help` lists has its page.
+# Not in the sanitizer build: its pages would be the same, and its program's leak checker may end
+# `--help` with an error.
+if(HSRI3D_SANITIZE)
+  return()
+endif()
 find_program(HSRI3D_HELP2MAN help2man)
 if(NOT HSRI3D_HELP2MAN)
   message(WARNING "help2man not found (Debian package help2man): no man pages are made or "
