@@ -59,7 +59,9 @@ std::vector<std::string> bundle_candidates() {
     list.push_back((exe_dir / HSRI3D_INSTALLED_WEB_BUNDLE_FROM_BIN).lexically_normal().string());
   // A user's own program linked against the installed library lives elsewhere: the prefix the
   // build was configured for.
-  list.emplace_back(HSRI3D_INSTALLED_WEB_BUNDLE);
+  // (The same place as the one before when the program runs from the configured prefix.)
+  if (list.empty() || list.back() != HSRI3D_INSTALLED_WEB_BUNDLE)
+    list.emplace_back(HSRI3D_INSTALLED_WEB_BUNDLE);
   return list;
 }
 
