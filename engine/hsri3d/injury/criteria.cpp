@@ -86,9 +86,30 @@ struct HicBest {
     const double w = t2 - t1, dI = I2 - I1;
     if (!(w > 0.0) || !(dI > 0.0) || w > limit * (1.0 + 1e-12)) return;
     const double v = pow25(dI) / (w * std::sqrt(w));
-    if (v > r.value) r = {v, t1, t2};
+    // Equal values (a plateau longer than the window): the earliest window, whatever the order
+    // in which windows are tried.
+    if (v > r.value || (v == r.value && v > 0.0 && (t1 < r.t1 || (t1 == r.t1 && t2 < r.t2))))
+      r = {v, t1, t2};
   }
 };
+
+// Integral over h of max(x, 0) for x going linearly from x0 to x1.
+double positive_area(double x0, double x1, double h) {
+  if (x0 >= 0.0 && x1 >= 0.0) return 0.5 * (x0 + x1) * h;
+  if (x0 <= 0.0 && x1 <= 0.0) return 0.0;
+  const double hi = std::max(x0, x1), lo = std::min(x0, x1);
+  return 0.5 * hi * h * hi / (hi - lo);
+}
+
+// An upper bound of HIC over windows of width w in [wmin, wmax] whose integral is at most D and
+// whose signal is at most M: HIC = I^2.5 / w^1.5 <= min(D^2.5 / w^1.5, w M^2.5) (the mean is at
+// most M). The first falls with w, the second rises; the bound is the larger of the two at the
+// w in [wmin, wmax] nearest to their crossing D / M.
+double window_bound(double D, double M, double wmin, double wmax) {
+  if (!(D > 0.0) || !(M > 0.0) || !(wmax > 0.0)) return 0.0;
+  const double w = std::clamp(D / M, std::min(wmin, wmax), wmax);
+  return std::min(pow25(D) / (w * std::sqrt(w)), w * pow25(M));
+}
 
 // Level-set components {a >= c}: start = s0 + s1 c, end = e0 + e1 c (linear in c as long as no
 // sample value is crossed).
@@ -200,74 +221,134 @@ HicResult hic(const Series& a_g, double L) {
   const std::size_t n = p.n;
   const auto& t = p.t;
   const auto& a = p.a;
+  const double Lw = L * (1.0 + 1e-12);  // the widest window HicBest accepts
   HicBest best{{}, L};
-  std::vector<double> roots;
 
-  for (std::size_t i = 0; i < n; ++i) {
-    // (A) both ends at samples
-    for (std::size_t q = i + 1; q < n && t[q] - t[i] <= L * (1.0 + 1e-12); ++q)
-      best.consider(t[i], p.C[i], t[q], p.C[q]);
-    // (B) one end at a sample, the other a full window away
-    if (t[i] + L <= t.back()) {
-      const std::size_t j = p.segment_of(t[i] + L);
-      best.consider(t[i], p.C[i], t[i] + L, p.I(j, t[i] + L - t[j]));
-    }
-    if (t[i] - L >= t.front()) {
-      const std::size_t j = p.segment_of(t[i] - L);
-      best.consider(t[i] - L, p.I(j, t[i] - L - t[j]), t[i], p.C[i]);
-    }
-    // (C) t1 = t[i], t2 inside segment j: dF/dt2 = 0 <=> 2.5 a(t2)(t2 - t1) = 1.5 (I(t2) - I(t1));
-    // with u = t2 - t_j, d = t_j - t1, D0 = C_j - C(t1):
-    //   1.75 s u^2 + (a_j + 2.5 s d) u + (2.5 a_j d - 1.5 D0) = 0
-    for (std::size_t j = i; j + 1 < n && t[j] - t[i] < L; ++j) {
-      if (p.h(j) <= 0.0) continue;
-      const double s = p.slope(j), d = t[j] - t[i], D0 = p.C[j] - p.C[i];
-      roots.clear();
-      quadratic_roots(1.75 * s, a[j] + 2.5 * s * d, 2.5 * a[j] * d - 1.5 * D0, roots);
-      for (double u : roots)
-        if (u > 0.0 && u < p.h(j)) best.consider(t[i], p.C[i], t[j] + u, p.I(j, u));
-    }
-    // (D) t2 = t[i], t1 inside segment k (t[k+1] <= t[i]): with u = t1 - t_k, e = t2 - t_k,
-    // E0 = C(t2) - C_k:  -1.75 s u^2 + (2.5 s e - a_k) u + (2.5 a_k e - 1.5 E0) = 0
-    for (std::size_t k = i; k-- > 0 && t[i] - t[k + 1] < L;) {
-      if (p.h(k) <= 0.0) continue;
-      const double s = p.slope(k), e = t[i] - t[k], E0 = p.C[i] - p.C[k];
-      roots.clear();
-      quadratic_roots(-1.75 * s, 2.5 * s * e - a[k], 2.5 * a[k] * e - 1.5 * E0, roots);
-      for (double u : roots)
-        if (u > 0.0 && u < p.h(k)) best.consider(t[k] + u, p.I(k, u), t[i], p.C[i]);
+  // Integral of max(a, 0) from t[0] to t[k]: bounds the integral over any window.
+  std::vector<double> P(n, 0.0);
+  for (std::size_t k = 1; k < n; ++k) P[k] = P[k - 1] + positive_area(a[k - 1], a[k], p.h(k - 1));
+
+  // Row r holds every candidate window whose t1 lies in segment r (t1 = t[r] included), so all
+  // its windows lie in [t[r], t[r+1] + Lw]. e[r]: the first sample at or beyond that end (or the
+  // last sample); M: the largest sample value from r to e[r] (a sliding maximum).
+  const std::size_t rows = n - 1;
+  std::vector<double> row_bound(rows);
+  {
+    std::vector<std::size_t> window{0};  // indices of decreasing values: the sliding maximum
+    std::size_t head = 0, e = 0;
+    for (std::size_t r = 0; r < rows; ++r) {
+      while (e + 1 < n && t[e] < t[r + 1] + Lw) {
+        ++e;
+        while (window.size() > head && a[window.back()] <= a[e]) window.pop_back();
+        window.push_back(e);
+      }
+      while (window[head] < r) ++head;
+      row_bound[r] = window_bound(P[e] - P[r], std::max(a[window[head]], 0.0), 0.0, Lw);
     }
   }
 
-  // Segment pairs (t1 in segment i, t2 in segment j, i < j).
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    if (p.h(i) <= 0.0) continue;
-    const double si = p.slope(i);
-    for (std::size_t j = i + 1; j + 1 < n && t[j] - t[i + 1] < L; ++j) {
+  // The windows t1 = t[i] - L, t2 = t[i] (family B, second kind), listed by the row of t1.
+  std::vector<std::size_t> back_first(rows + 1, 0), back_samples;
+  {
+    std::vector<std::size_t> row_of(n, rows);
+    for (std::size_t i = 0; i < n; ++i)
+      if (t[i] - L >= t.front()) row_of[i] = p.segment_of(t[i] - L);
+    for (std::size_t i = 0; i < n; ++i)
+      if (row_of[i] < rows) ++back_first[row_of[i] + 1];
+    for (std::size_t r = 0; r < rows; ++r) back_first[r + 1] += back_first[r];
+    back_samples.resize(back_first[rows]);
+    std::vector<std::size_t> fill(back_first.begin(), back_first.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      if (row_of[i] < rows) back_samples[fill[row_of[i]]++] = i;
+  }
+
+  // Rows in decreasing order of their bound: once a row's bound is below the best window found,
+  // so are all that follow. The bound is rigorous for the exact signal; the margin covers the
+  // rounding of the computed candidates.
+  std::vector<std::size_t> order(rows);
+  for (std::size_t r = 0; r < rows; ++r) order[r] = r;
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return row_bound[x] > row_bound[y] || (row_bound[x] == row_bound[y] && x < y);
+  });
+  constexpr double kMargin = 1.0 + 1e-6;
+  auto beaten = [&](double bound) { return bound * kMargin < best.r.value; };
+  std::vector<double> roots;
+  for (const std::size_t r : order) {
+    if (beaten(row_bound[r])) break;
+    // (A) both ends at samples
+    for (std::size_t q = r + 1; q < n && t[q] - t[r] <= Lw; ++q)
+      best.consider(t[r], p.C[r], t[q], p.C[q]);
+    // (B) one end at a sample, the other a full window away
+    if (t[r] + L <= t.back()) {
+      const std::size_t j = p.segment_of(t[r] + L);
+      best.consider(t[r], p.C[r], t[r] + L, p.I(j, t[r] + L - t[j]));
+    }
+    for (std::size_t b = back_first[r]; b < back_first[r + 1]; ++b) {
+      const std::size_t i = back_samples[b];
+      best.consider(t[i] - L, p.I(r, t[i] - L - t[r]), t[i], p.C[i]);
+    }
+    // Pairs (segment r, segment j >= r): (C) t1 = t[r], t2 inside segment j; (E) on the window
+    // limit; (F) interior. Each pair is first bounded: t1 in [t[r], t[r+1]], t2 in [t[j], t[j+1]].
+    const bool r_open = p.h(r) > 0.0;
+    const double sr = r_open ? p.slope(r) : 0.0;
+    double M = std::max(a[r], 0.0);
+    for (std::size_t j = r; j + 1 < n; ++j) {
+      const bool c_pair = t[j] - t[r] < L;
+      const bool ef_pair = j > r && r_open && t[j] - t[r + 1] < L;
+      if (!c_pair && !(j > r && t[j] - t[r + 1] < L)) break;
+      M = std::max(M, a[j + 1]);
       if (p.h(j) <= 0.0) continue;
+      if (beaten(window_bound(P[j + 1] - P[r], M, std::max(t[j] - t[r + 1], 0.0),
+                              std::min(Lw, t[j + 1] - t[r]))))
+        continue;
       const double sj = p.slope(j);
+      if (c_pair) {
+        // dF/dt2 = 0 <=> 2.5 a(t2)(t2 - t1) = 1.5 (I(t2) - I(t1)); with u = t2 - t_j,
+        // d = t_j - t1, D0 = C_j - C(t1): 1.75 s u^2 + (a_j + 2.5 s d) u + (2.5 a_j d - 1.5 D0) = 0
+        const double d = t[j] - t[r], D0 = p.C[j] - p.C[r];
+        roots.clear();
+        quadratic_roots(1.75 * sj, a[j] + 2.5 * sj * d, 2.5 * a[j] * d - 1.5 * D0, roots);
+        for (double u : roots)
+          if (u > 0.0 && u < p.h(j)) best.consider(t[r], p.C[r], t[j] + u, p.I(j, u));
+      }
+      if (!ef_pair) continue;
       // (E) on the window limit t2 = t1 + L, stationary where a(t1) = a(t1 + L)
-      if (si != sj) {
-        const double t1 = (a[j] - a[i] + sj * (L - t[j]) + si * t[i]) / (si - sj);
+      if (sr != sj) {
+        const double t1 = (a[j] - a[r] + sj * (L - t[j]) + sr * t[r]) / (sr - sj);
         const double t2 = t1 + L;
-        if (t1 > t[i] && t1 < t[i + 1] && t2 > t[j] && t2 < t[j + 1])
-          best.consider(t1, p.I(i, t1 - t[i]), t2, p.I(j, t2 - t[j]));
+        if (t1 > t[r] && t1 < t[r + 1] && t2 > t[j] && t2 < t[j + 1])
+          best.consider(t1, p.I(r, t1 - t[r]), t2, p.I(j, t2 - t[j]));
       }
       // (F) interior: a(t1) = a(t2) = alpha and alpha (t2 - t1) = 0.6 (I(t2) - I(t1)). With
-      // u = (alpha - a_i)/s_i, w = (alpha - a_j)/s_j: t2 - t1 = w0 + w1 alpha and
+      // u = (alpha - a_r)/s_r, w = (alpha - a_j)/s_j: t2 - t1 = w0 + w1 alpha and
       // I(t2) - I(t1) = g0 + (w1/2) alpha^2, so 0.7 w1 alpha^2 + w0 alpha - 0.6 g0 = 0.
       // Constant segments are skipped: there F is convex in that end (a minimum, not a maximum).
-      if (si == 0.0 || sj == 0.0) continue;
-      const double w1 = 1.0 / sj - 1.0 / si;
-      const double w0 = t[j] - t[i] - a[j] / sj + a[i] / si;
-      const double g0 = p.C[j] - p.C[i] - a[j] * a[j] / (2.0 * sj) + a[i] * a[i] / (2.0 * si);
+      if (sr == 0.0 || sj == 0.0) continue;
+      const double w1 = 1.0 / sj - 1.0 / sr;
+      const double w0 = t[j] - t[r] - a[j] / sj + a[r] / sr;
+      const double g0 = p.C[j] - p.C[r] - a[j] * a[j] / (2.0 * sj) + a[r] * a[r] / (2.0 * sr);
       roots.clear();
       quadratic_roots(0.7 * w1, w0, -0.6 * g0, roots);
       for (double alpha : roots) {
-        const double u = (alpha - a[i]) / si, w = (alpha - a[j]) / sj;
-        if (u > 0.0 && u < p.h(i) && w > 0.0 && w < p.h(j))
-          best.consider(t[i] + u, p.I(i, u), t[j] + w, p.I(j, w));
+        const double u = (alpha - a[r]) / sr, w = (alpha - a[j]) / sj;
+        if (u > 0.0 && u < p.h(r) && w > 0.0 && w < p.h(j))
+          best.consider(t[r] + u, p.I(r, u), t[j] + w, p.I(j, w));
       }
+    }
+    // (D) t2 = t[i], t1 inside segment r: with u = t1 - t_r, e = t2 - t_r, E0 = C(t2) - C_r:
+    //   -1.75 s u^2 + (2.5 s e - a_r) u + (2.5 a_r e - 1.5 E0) = 0
+    if (!r_open) continue;
+    M = std::max(a[r], 0.0);
+    for (std::size_t i = r + 1; i < n && t[i] - t[r + 1] < L; ++i) {
+      M = std::max(M, a[i]);
+      if (beaten(window_bound(P[i] - P[r], M, std::max(t[i] - t[r + 1], 0.0),
+                              std::min(Lw, t[i] - t[r]))))
+        continue;
+      const double e = t[i] - t[r], E0 = p.C[i] - p.C[r];
+      roots.clear();
+      quadratic_roots(-1.75 * sr, 2.5 * sr * e - a[r], 2.5 * a[r] * e - 1.5 * E0, roots);
+      for (double u : roots)
+        if (u > 0.0 && u < p.h(r)) best.consider(t[r] + u, p.I(r, u), t[i], p.C[i]);
     }
   }
   return best.r;

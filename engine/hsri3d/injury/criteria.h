@@ -22,8 +22,13 @@ Series severity_index_history(const Series& a_g);
 // a the resultant in g (assumed >= 0), t1 and t2 anywhere in the record (not only at samples).
 // Exact: on every pair of segments the candidates of the maximum are the roots of the stationarity
 // conditions (a(t1) = a(t2) = 0.6 mean, or a(t1) = a(t2) on t2 - t1 = L, or one end at a sample),
-// which are linear or quadratic equations for a piecewise-linear a; all are evaluated.
-// Work O(n k), k = samples within one window.
+// which are linear or quadratic equations for a piecewise-linear a.
+// Candidates are grouped by the segment of t1 (a row: windows within [t_r, t_r+1 + L]); rows are
+// tried in decreasing order of an upper bound (prefix integral of max(a, 0) and the largest sample
+// in the row, docs/injury.md), and each segment pair is bounded again before any root is solved,
+// so that only windows that could beat the best one found are solved. Equal values: the earliest
+// window (smallest t1, then t2). Work O(n log n) plus the rows that survive the bound (near the
+// peak; O(n k) at worst, k = samples within one window).
 struct HicResult {
   double value = 0.0;  // g^2.5 s
   double t1 = 0.0;     // s
