@@ -1,25 +1,25 @@
-// Benchmarks of the report's sample run (examples/a045.deck): read + simulate, and
-// read + simulate + printed pages (input, output and injury data). Run:
-//   build/hsri3d_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+// Benchmarks of the report's sample run (examples/a045.deck). Run (medians of 5 repetitions):
+//   build/hsri3d_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// The README's table lists the figures; docs/performance.md says what each one measures.
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
 #include <sstream>
 
-#include "hsri3d/deck/deck.h"
 #include "hsri3d/injury/injury.h"
 #include "hsri3d/output/page.h"
 #include "hsri3d/output/printed_input.h"
 #include "hsri3d/output/printed_output.h"
-#include "hsri3d/simulation/simulate.h"
+#include "hsri3d/output/results_json.h"
+#include "sample_run.h"
 
+namespace hsri3d::bench {
 namespace {
-
-const std::string kDeck = std::string(HSRI3D_SOURCE_DIR) + "/examples/a045.deck";
 
 void BM_ReadAndSimulate(benchmark::State& state) {
   for (auto _ : state) {
-    const hsri3d::DeckSet set = hsri3d::read_deck_file(kDeck);
-    const hsri3d::RunResult r = hsri3d::simulate(set.decks.front());
+    const DeckSet set = read_deck_file(kSampleDeck);
+    const RunResult r = simulate(set.decks.front());
     benchmark::DoNotOptimize(r.points.back().time);
   }
 }
@@ -27,29 +27,55 @@ BENCHMARK(BM_ReadAndSimulate)->Unit(benchmark::kMillisecond);
 
 void BM_ReadSimulateAndPrint(benchmark::State& state) {
   for (auto _ : state) {
-    const hsri3d::DeckSet set = hsri3d::read_deck_file(kDeck);
-    const hsri3d::Model& m = set.decks.front();
-    const hsri3d::RunResult r = hsri3d::simulate(m);
+    const DeckSet set = read_deck_file(kSampleDeck);
+    const Model& m = set.decks.front();
+    const RunResult r = simulate(m);
     std::ostringstream out;
-    hsri3d::PageWriter pages(out, m.title, "FEB 23, 1971");
-    hsri3d::write_input_pages(pages, m);
-    hsri3d::write_output_pages(pages, r);
-    hsri3d::write_injury_pages(pages, r, hsri3d::evaluate_injury(r));
+    PageWriter pages(out, m.title, "FEB 23, 1971");
+    write_input_pages(pages, m);
+    write_output_pages(pages, r);
+    write_injury_pages(pages, r, evaluate_injury(r));
     benchmark::DoNotOptimize(out.str().size());
   }
 }
 BENCHMARK(BM_ReadSimulateAndPrint)->Unit(benchmark::kMillisecond);
 
+// The run alone, the deck read once outside the loop.
 void BM_SimulateOnly(benchmark::State& state) {
-  // The run alone, the deck read once outside the loop.
-  const hsri3d::DeckSet set = hsri3d::read_deck_file(kDeck);
+  const Model& m = sample_model();
   for (auto _ : state) {
-    const hsri3d::RunResult r = hsri3d::simulate(set.decks.front());
+    const RunResult r = simulate(m);
     benchmark::DoNotOptimize(r.points.back().time);
   }
+  state.counters["evaluations"] = double(sample_run().statistics.evaluations);
 }
 BENCHMARK(BM_SimulateOnly)->Unit(benchmark::kMillisecond);
 
+// What `hsri3d run` does for one deck: read it, run it, evaluate the injury data, print the
+// pages (input, output, injury) and write the results CSV and JSON (to a temporary folder).
+void BM_RunPerDeck(benchmark::State& state) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("hsri3d_bench_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string stem = (dir / "a045").string();
+  for (auto _ : state) {
+    const DeckSet set = read_deck_file(kSampleDeck);
+    const Model& m = set.decks.front();
+    const RunResult r = simulate(m);
+    std::ostringstream printout;
+    PageWriter pages(printout, m.title, "FEB 23, 1971");
+    write_input_pages(pages, m);
+    write_output_pages(pages, r);
+    const InjuryReport injury = evaluate_injury(r);
+    write_injury_pages(pages, r, injury);
+    write_results(stem, r, injury_to_json(injury));
+    benchmark::DoNotOptimize(printout.str().size());
+  }
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_RunPerDeck)->Unit(benchmark::kMillisecond);
+
 }  // namespace
+}  // namespace hsri3d::bench
 
 BENCHMARK_MAIN();

@@ -1,0 +1,43 @@
+// The injury data of the sample run alone (Table 15 pages 2-5 and the modern criteria), and
+// HIC15 / HIC36 alone on the run's head resultant at every established step.
+#include <benchmark/benchmark.h>
+
+#include "hsri3d/injury/criteria.h"
+#include "hsri3d/injury/injury.h"
+#include "sample_run.h"
+
+namespace hsri3d::bench {
+namespace {
+
+void BM_InjuryEvaluation(benchmark::State& state) {
+  const RunResult& r = sample_run();
+  for (auto _ : state) {
+    const InjuryReport rep = evaluate_injury(r);
+    benchmark::DoNotOptimize(rep.modern.size());
+  }
+}
+BENCHMARK(BM_InjuryEvaluation)->Unit(benchmark::kMicrosecond);
+
+// The head resultant in g at every established step, as evaluate_injury gives it to HIC.
+injury::Series head_resultant() {
+  injury::Series s;
+  for (const StepSample& p : sample_run().steps) {
+    s.t.push_back(p.time);
+    s.x.push_back(p.head_acceleration_b.norm() / kStandardGravity);
+  }
+  return s;
+}
+
+void BM_Hic(benchmark::State& state, double window) {
+  const injury::Series s = head_resultant();
+  for (auto _ : state) {
+    const injury::HicResult h = injury::hic(s, window);
+    benchmark::DoNotOptimize(h.value);
+  }
+  state.counters["samples"] = double(s.size());
+}
+BENCHMARK_CAPTURE(BM_Hic, HIC15, 0.015)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Hic, HIC36, 0.036)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace hsri3d::bench

@@ -1,0 +1,34 @@
+// One right-hand side (the accelerations, ACCEL) of the sample deck at a mid-crash state:
+// t = 0.065 s, reached by the run's own integration (so the load-deflection memories are those
+// of the run), the head against the neck stop and every ellipsoid-contact pair tested.
+#include <benchmark/benchmark.h>
+
+#include "hsri3d/integration/integrator.h"
+#include "hsri3d/mechanics/dynamics.h"
+#include "sample_run.h"
+
+namespace hsri3d::bench {
+namespace {
+
+void BM_RightHandSide(benchmark::State& state) {
+  const Model& m = sample_model();
+  OccupantDynamics dynamics(m);
+  Integrator integrator(dynamics,
+                        IntegratorSettings::from_controls(m.controls, m.effective_time_epsilon()));
+  integrator.start(0.0, dynamics.initial_z(), dynamics.initial_zd());
+  const double t = 0.065, eps = m.effective_time_epsilon();
+  while (integrator.time() < t - eps) integrator.step();
+  const VecX z = integrator.z(), zd = integrator.zd();
+  VecX zdd(z.size());
+  for (auto _ : state) {
+    dynamics.accelerations(t, z, zd, zdd, false);
+    benchmark::DoNotOptimize(zdd.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["touching"] = double(dynamics.established().contacts.interactions.size());
+  state.counters["neck_stop_moment"] = dynamics.established().joints[0].stop_moment.norm();
+}
+BENCHMARK(BM_RightHandSide)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace hsri3d::bench
