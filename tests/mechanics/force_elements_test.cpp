@@ -165,7 +165,7 @@ TEST(Contact, SphereOnAFloorHandComputed) {
   const VehicleMotion vm(m);
   const VehicleState v = vm.at(0.0);
   const ForceContext ctx{0.0, body, v, false, nullptr};
-  InteractionMemories last{}, next{};
+  InteractionMemories last(1), next(1);
   Vec12 Q = Vec12::Zero();
   ContactOutcome out;
   add_contact_forces(m, ctx, last, next, Q, out);
@@ -179,8 +179,8 @@ TEST(Contact, SphereOnAFloorHandComputed) {
   EXPECT_NEAR(Q[2], -60.0, 1e-9);
   EXPECT_NEAR(Q[4], 180.0, 1e-9);
   EXPECT_NEAR(Q[0], 0.0, 1e-12);
-  EXPECT_TRUE(next[0][0].touching);
-  EXPECT_FALSE(next[0][0].from_behind);
+  EXPECT_TRUE(next[0].touching);
+  EXPECT_FALSE(next[0].from_behind);
 }
 
 TEST(Contact, FirstDeflectionBeyondThePenetrationLimitMeansFromBehind) {
@@ -193,17 +193,17 @@ TEST(Contact, FirstDeflectionBeyondThePenetrationLimitMeansFromBehind) {
   const BodyKinematics body(g, z, Vec12::Zero());
   const VehicleState v = VehicleMotion(m).at(0.0);
   const ForceContext ctx{0.0, body, v, false, nullptr};
-  InteractionMemories last{}, next{};
+  InteractionMemories last(1), next(1);
   Vec12 Q = Vec12::Zero();
   ContactOutcome out;
   add_contact_forces(m, ctx, last, next, Q, out);
   ASSERT_EQ(out.interactions.size(), 1u);
   EXPECT_NEAR(out.interactions[0].deflection, 5.0, 1e-12);
   EXPECT_EQ(out.interactions[0].force, 0.0);
-  EXPECT_TRUE(next[0][0].from_behind);
+  EXPECT_TRUE(next[0].from_behind);
   EXPECT_EQ(Q.norm(), 0.0);
   // the same deflection reached gradually (touching before) produces force
-  last[0][0].touching = true;
+  last[0].touching = true;
   add_contact_forces(m, ctx, last, next, Q, out);
   EXPECT_NEAR(out.interactions[0].force, 500.0, 1e-9);
 }
@@ -258,6 +258,8 @@ TEST(Belt, StretchedSegmentHandComputed) {
   EXPECT_NEAR(out[0].rate, 2.0, 1e-12);
   EXPECT_NEAR(out[0].force, 51.0, 1e-12);
   EXPECT_NEAR(Q[0], -51.0, 1e-12);
+  EXPECT_EQ(out[0].direction_angles[1], 0.0);  // found at print points only
+  set_belt_direction_angles(out[0]);
   EXPECT_NEAR(out[0].direction_angles[0], 0.0, 1e-7);
   EXPECT_NEAR(out[0].direction_angles[1], kPi / 2, 1e-12);
   EXPECT_FALSE(out[1].used);

@@ -13,6 +13,12 @@ double belt_length(const BeltSegment& b, const BodyKinematics& body, const Vehic
   return (attach - anchor).norm();
 }
 
+void set_belt_direction_angles(BeltState& st) {
+  if (!st.used || st.length <= 0.0) return;
+  const Vec3 u = (st.attachment - st.anchor) / st.length;
+  for (int i = 0; i < 3; ++i) st.direction_angles[i] = std::acos(std::clamp(u[i], -1.0, 1.0));
+}
+
 void add_belt_forces(const Model& m, const ForceContext& ctx,
                      const std::array<double, kBeltSegments>& initial_length,
                      const BeltMemories& last, BeltMemories& next, Vec12& Q,
@@ -35,8 +41,6 @@ void add_belt_forces(const Model& m, const ForceContext& ctx,
     st.length = d.norm();
     if (st.length <= 0.0) continue;
     const Vec3 u = d / st.length;
-    // Belt angles: direction angles of anchor -> attachment with the inertial axes.
-    for (int i = 0; i < 3; ++i) st.direction_angles[i] = std::acos(std::clamp(u[i], -1.0, 1.0));
     // (2.6.1) with the slack lengthening the effective belt: delta = l(t) - l(0) - slack
     // (NOTES.md: a positive slack delays loading, a negative one preloads).
     st.deflection = st.length - initial_length[n] - b.slack;

@@ -28,7 +28,7 @@ BodyKinematics::BodyKinematics(const BodyGeometry& g, const Vec12& z, const Vec1
     f.euler = euler_frame(angles);
     f.alpha = f.euler.E * rates;
     f.omega = f.euler.A.transpose() * f.alpha;
-    f.alpha_bias = euler_rate_bias(angles, rates);
+    f.alpha_bias = euler_rate_bias(f.euler, rates);
     f.omega_bias = f.euler.A.transpose() * f.alpha_bias;
   }
   cg_[0] = point(Segment::Torso, Vec3::Zero());

@@ -74,6 +74,12 @@ class BodyKinematics {
   const PointKinematics& cg(Segment s) const { return cg_[static_cast<int>(s)]; }
   // A point with segment components r_b relative to the segment's c.g.
   PointKinematics point(Segment s, const Vec3& r_b) const;
+  // Its position alone (the same value as point(s, r_b).position, without the Jacobian).
+  Vec3 position(Segment s, const Vec3& r_b) const {
+    Vec3 p = cg_[static_cast<int>(s)].position;
+    if (!r_b.isZero(0.0)) p += frames_[static_cast<int>(s)].euler.A.transpose() * r_b;
+    return p;
+  }
   // Inertial components of a segment-fixed vector.
   Vec3 to_inertial(Segment s, const Vec3& v_b) const {
     return frames_[static_cast<int>(s)].euler.A.transpose() * v_b;

@@ -75,33 +75,58 @@ double edge_effectiveness(double X, double Y, double lambda) {
   return ramp(X) * ramp(Y);
 }
 
+ContactPairs ContactPairs::of(const Model& m) {
+  ContactPairs p;
+  for (int e = 0; e < kMaxEllipsoids; ++e) {
+    p.first[e] = static_cast<int>(p.pairs.size());
+    if (!m.ellipsoids[e].present) continue;
+    for (int k = 0; k < kMaxContacts; ++k)
+      if (m.contacts[k].present && m.inhibition(e + 1, k + 1) >= 0) p.pairs.push_back({e, k});
+  }
+  p.first[kMaxEllipsoids] = static_cast<int>(p.pairs.size());
+  return p;
+}
+
+void place_surfaces(const Model& m, const VehicleState& v, double t, SurfacePlacements& placed) {
+  for (int k = 0; k < kMaxContacts; ++k)
+    if (m.contacts[k].present) placed[k] = place_surface(m.contacts[k], v, t);
+}
+
 void add_contact_forces(const Model& m, const ForceContext& ctx, const InteractionMemories& last,
                         InteractionMemories& next, Vec12& Q, ContactOutcome& out) {
-  next = last;
+  const ContactPairs pairs = ContactPairs::of(m);
+  SurfacePlacements placed;
+  place_surfaces(m, ctx.vehicle, ctx.t, placed);
+  InteractionMemories sized = last;  // a memory for every pair, fresh where `last` has none
+  sized.resize(pairs.size());
+  add_contact_forces(m, pairs, placed, ctx, sized, next, Q, out);
+}
+
+void add_contact_forces(const Model& m, const ContactPairs& pairs, const SurfacePlacements& placed,
+                        const ForceContext& ctx, const InteractionMemories& last,
+                        InteractionMemories& next, Vec12& Q, ContactOutcome& out) {
+  next.resize(pairs.size());
   out.interactions.clear();
   out.ellipsoid_force.fill(0.0);
   out.negative_set_warnings.clear();
   DebugOutput* dbg = ctx.debug;
   Vec12 QS = Vec12::Zero();
 
-  std::array<SurfacePlacement, kMaxContacts> placed;
-  for (int k = 0; k < kMaxContacts; ++k) {
-    const ContactSurface& c = m.contacts[k];
-    if (!c.present) continue;
-    placed[k] = place_surface(c, ctx.vehicle, ctx.t);
-    if (dbg && dbg->on(5, 1)) {
+  for (int k = 0; dbg && k < kMaxContacts; ++k) {
+    if (!m.contacts[k].present) continue;
+    if (dbg->on(5, 1)) {
       const auto& p = placed[k];
       dbg->line(5, k + 1,
                 {p.corners[0].x(), p.corners[0].y(), p.corners[0].z(), p.corners[1].x(),
                  p.corners[1].y(), p.corners[1].z(), p.corners[2].x(), p.corners[2].y(),
                  p.corners[2].z(), p.normal.x(), p.normal.y(), p.normal.z()});
     }
-    if (dbg && dbg->on(5, 2)) {
+    if (dbg->on(5, 2)) {
       // plane coefficients: unit normal and constant, A x + B y + C z + D = 0 (inertial)
       const auto& p = placed[k];
       dbg->line(5, k + 1, {p.normal.x(), p.normal.y(), p.normal.z(), -p.normal.dot(p.corners[0])});
     }
-    if (dbg && dbg->on(15, 3)) {
+    if (dbg->on(15, 3)) {
       const auto& r = placed[k].corner_rates_v;  // corner rates relative to the vehicle
       dbg->line(15, k + 1,
                 {r[0].x(), r[0].y(), r[0].z(), r[1].x(), r[1].y(), r[1].z(), r[2].x(), r[2].y(),
@@ -113,9 +138,11 @@ void add_contact_forces(const Model& m, const ForceContext& ctx, const Interacti
     const Ellipsoid& el = m.ellipsoids[e];
     if (!el.present) continue;
     const Mat3& A = ctx.body.frame(el.segment).euler.A;
-    const PointKinematics center = ctx.body.point(el.segment, el.center_b);
-    if (dbg && dbg->on(6, 1))
-      dbg->line(6, e + 1, {center.position.x(), center.position.y(), center.position.z()});
+    // The centre's position alone (its Jacobian is not needed).
+    const Vec3 center = ctx.body.position(el.segment, el.center_b);
+    if (dbg && dbg->on(6, 1)) dbg->line(6, e + 1, {center.x(), center.y(), center.z()});
+    const double largest_semiaxis = el.semiaxes.maxCoeff();
+    const bool bounded = el.semiaxes.minCoeff() > 0.0;
     const Vec3 D2 = el.semiaxes.cwiseProduct(el.semiaxes);
     if (dbg && dbg->on(6, 2)) {
       // mu_1..mu_6 of (2.5.6): the ellipsoid's quadratic form A^T D^2 A / 2 (inertial)
@@ -126,14 +153,22 @@ void add_contact_forces(const Model& m, const ForceContext& ctx, const Interacti
       dbg->line(6, e + 1,
                 {el.center_b.x(), el.center_b.y(), el.center_b.z(), D2.x(), D2.y(), D2.z()});
 
-    for (int k = 0; k < kMaxContacts; ++k) {
+    // The pairs of this ellipsoid (W-card inhibited pairs are not among them).
+    for (int q = pairs.first[e]; q < pairs.first[e + 1]; ++q) {
+      const int k = pairs.pairs[q].contact;
       const ContactSurface& c = m.contacts[k];
-      if (!c.present) continue;
-      const int inhibition = m.inhibition(e + 1, k + 1);
-      if (inhibition < 0) continue;  // W card: no interaction at all
       const SurfacePlacement& s = placed[k];
-      const InteractionMemory& mem = last[e][k];
-      InteractionMemory& nm = next[e][k];
+      const InteractionMemory& mem = last[q];
+      InteractionMemory& nm = next[q];
+      nm = mem;
+      // A centre farther in front of the plane than the largest semiaxis cannot touch it: the
+      // same outcome as delta <= 0 below, without the support point.
+      const double center_distance = s.normal.dot(center - s.corners[0]);
+      if (bounded && center_distance > largest_semiaxis * (1.0 + 1e-12)) {
+        nm.touching = false;
+        nm.from_behind = false;
+        continue;
+      }
 
       // Deepest point of the ellipsoid behind the plane (2.5.3)-(2.5.5): the support point in
       // the direction -n. In segment components nb = A n; the extent of the ellipsoid along
@@ -141,12 +176,10 @@ void add_contact_forces(const Model& m, const ForceContext& ctx, const Interacti
       const Vec3 nb = A * s.normal;
       const double h = std::sqrt(nb.dot(D2.cwiseProduct(nb)));
       if (h <= 0.0) continue;
-      const double center_distance = s.normal.dot(center.position - s.corners[0]);
       const double delta = h - center_distance;
       if (delta <= 0.0) {
         nm.touching = false;
         nm.from_behind = false;
-        nm.law = mem.law;
         continue;
       }
       // The penetration-limit test on first contact: a first deflection deeper than the limit
@@ -204,8 +237,6 @@ void add_contact_forces(const Model& m, const ForceContext& ctx, const Interacti
         if (dbg && dbg->on(10, 1))
           dbg->line(10, 100 * (e + 1) + k + 1,
                     {delta, delta_dot, r.force, r.next.permanent_set, r.next.unloading_zero});
-      } else {
-        nm.law = mem.law;
       }
       out.ellipsoid_force[e] += force;
 

@@ -14,7 +14,11 @@ OccupantDynamics::OccupantDynamics(const Model& model, bool literal_negative_for
       geometry_(BodyGeometry::from(model)),
       vehicle_(model),
       literal_negative_force_rule_(literal_negative_force_rule),
-      debug_(debug) {
+      debug_(debug),
+      pairs_(ContactPairs::of(model)) {
+  memory_.interactions.resize(pairs_.size());
+  memory_before_ = memory_;
+  trial_next_ = memory_;
   // Quantities fixed at t = 0: belt lengths l(0) (2.6.1) and joint angles (2.7.13).
   const BodyKinematics body(geometry_, initial_z(), initial_zd());
   const VehicleState v0 = vehicle_.at(0.0);
@@ -36,6 +40,15 @@ Vec12 OccupantDynamics::initial_zd() const {
   zd.head<3>() = model_.initial.torso_velocity;
   for (int s = 0; s < kSegments; ++s) zd.segment<3>(3 + 3 * s) = model_.initial.rates[s];
   return zd;
+}
+
+const VehicleState& OccupantDynamics::vehicle_at(double t) {
+  if (!(t == placed_time_)) {
+    placed_vehicle_ = vehicle_.at(t);
+    place_surfaces(model_, placed_vehicle_, t, placed_);
+    placed_time_ = t;
+  }
+  return placed_vehicle_;
 }
 
 void OccupantDynamics::evaluate(double t, const Vec12& z, const Vec12& zd, bool establish,
@@ -60,7 +73,7 @@ void OccupantDynamics::evaluate(double t, const Vec12& z, const Vec12& zd, bool 
   ev.z = z;
   ev.zd = zd;
   // Stage 1: vehicle (CARTIN).
-  ev.vehicle = vehicle_.at(t);
+  ev.vehicle = vehicle_at(t);
   if (debug_ && debug_->on(8, 1)) {
     const auto& v = ev.vehicle;
     for (int i = 0; i < 6; ++i)
@@ -115,7 +128,8 @@ void OccupantDynamics::evaluate(double t, const Vec12& z, const Vec12& zd, bool 
   ev.QC.setZero();
   ev.QB.setZero();
   ev.QJ.setZero();
-  add_contact_forces(model_, ctx, memory_.interactions, next.interactions, ev.QC, ev.contacts);
+  add_contact_forces(model_, pairs_, placed_, ctx, memory_.interactions, next.interactions, ev.QC,
+                     ev.contacts);
   std::vector<int> belt_warnings;
   add_belt_forces(model_, ctx, belt_initial_length_, memory_.belts, next.belts, ev.QB, ev.belts,
                   belt_warnings);
@@ -192,8 +206,10 @@ void OccupantDynamics::accelerations(double t, const VecX& z, const VecX& zd, Ve
   evaluate(t, z, zd, establish, trial_eval_, trial_next_);
   zdd = trial_eval_.zdd;
   if (establish) {
-    memory_before_ = memory_;
-    memory_ = trial_next_;
+    // Commit by swapping: memory_before_ takes the memory this point started from, memory_ the
+    // trial's; trial_next_ is written whole by the next evaluation.
+    std::swap(memory_before_, memory_);
+    std::swap(memory_, trial_next_);
     last_establish_time_ = t;
     any_established_ = true;
     established_eval_ = trial_eval_;
@@ -233,6 +249,7 @@ PrintPoint OccupantDynamics::print_point() const {
     k.angular_acceleration_b = f.euler.E * k.angle_accelerations + f.alpha_bias;
   }
   p.belts = ev.belts;
+  for (auto& b : p.belts) set_belt_direction_angles(b);
   p.joints = ev.joints;
   p.hip_position_v = v.to_vehicle(body.hip());
   p.interactions = ev.contacts.interactions;

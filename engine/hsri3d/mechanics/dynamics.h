@@ -8,6 +8,7 @@
 // state); it changes only when an evaluation establishes a point.
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,9 +63,12 @@ class OccupantDynamics : public SecondOrderSystem {
 
  private:
   struct Memory {
-    InteractionMemories interactions{};
+    InteractionMemories interactions;  // one per contact pair
     BeltMemories belts{};
   };
+  // The vehicle and the contact surfaces at time t: the same for every evaluation at t (the
+  // predictor and the corrections of one step), so computed once per time.
+  const VehicleState& vehicle_at(double t);
   void evaluate(double t, const Vec12& z, const Vec12& zd, bool establish, Evaluation& ev,
                 Memory& next);
 
@@ -73,6 +77,10 @@ class OccupantDynamics : public SecondOrderSystem {
   VehicleMotion vehicle_;
   bool literal_negative_force_rule_;
   DebugOutput* debug_;
+  ContactPairs pairs_;
+  double placed_time_ = std::numeric_limits<double>::quiet_NaN();
+  VehicleState placed_vehicle_;
+  SurfacePlacements placed_;
 
   std::array<double, kBeltSegments> belt_initial_length_{};
   std::array<Vec3, 2> joint_initial_angles_{};

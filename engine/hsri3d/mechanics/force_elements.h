@@ -53,7 +53,26 @@ struct InteractionMemory {
   bool from_behind = false;  // first deflection exceeded the penetration limit (no force)
 };
 
-using InteractionMemories = std::array<std::array<InteractionMemory, kMaxContacts>, kMaxEllipsoids>;
+// The ellipsoid-contact pairs a model tests: present ellipsoid and surface, not inhibited by a W
+// card (mode < 0), in the report's order (ellipsoid, then contact surface). Built once per model;
+// the load-deflection memory is kept for these pairs only.
+struct ContactPair {
+  int ellipsoid = 0;  // index (number - 1)
+  int contact = 0;    // index (number - 1)
+};
+struct ContactPairs {
+  std::vector<ContactPair> pairs;
+  std::array<int, kMaxEllipsoids + 1> first{};  // pairs of ellipsoid e: [first[e], first[e + 1])
+  static ContactPairs of(const Model& m);
+  std::size_t size() const { return pairs.size(); }
+};
+
+// One memory per contact pair, in the order of ContactPairs::pairs.
+using InteractionMemories = std::vector<InteractionMemory>;
+
+// Every present contact surface placed at the vehicle state (index = contact number - 1).
+using SurfacePlacements = std::array<SurfacePlacement, kMaxContacts>;
+void place_surfaces(const Model& m, const VehicleState& v, double t, SurfacePlacements& placed);
 
 struct ContactOutcome {
   std::vector<InteractionState> interactions;  // every pair with deflection > 0
@@ -61,7 +80,12 @@ struct ContactOutcome {
   std::vector<std::pair<int, int>> negative_set_warnings;  // (ellipsoid, contact)
 };
 
-// Adds Q_C for all ellipsoid-contact pairs; `next` receives the memory to commit.
+// Adds Q_C for all ellipsoid-contact pairs; `next` receives the memory to commit (`last` and
+// `next` hold one memory per pair). The surfaces are placed at ctx's vehicle state (`placed`).
+void add_contact_forces(const Model& m, const ContactPairs& pairs, const SurfacePlacements& placed,
+                        const ForceContext& ctx, const InteractionMemories& last,
+                        InteractionMemories& next, Vec12& Q, ContactOutcome& out);
+// The same, pairs and placements found here (for tests and single evaluations).
 void add_contact_forces(const Model& m, const ForceContext& ctx, const InteractionMemories& last,
                         InteractionMemories& next, Vec12& Q, ContactOutcome& out);
 
@@ -73,7 +97,12 @@ using BeltMemories = std::array<LoadDeflectionMemory, kBeltSegments>;
 // Length of each belt segment anchor -> attachment (the belt's l(t), 2.6.5).
 double belt_length(const BeltSegment& b, const BodyKinematics& body, const VehicleState& v);
 
-// Adds Q_B. `initial_length` is l(0) for each segment (deflection = l(t) - l(0) - slack).
+// Belt angles (Table 13): the direction angles of anchor -> attachment with the inertial axes,
+// from the state's anchor, attachment and length. Only printed, so found at print points only.
+void set_belt_direction_angles(BeltState& st);
+
+// Adds Q_B (direction angles left at zero: set_belt_direction_angles). `initial_length` is l(0) for
+// each segment (deflection = l(t) - l(0) - slack).
 void add_belt_forces(const Model& m, const ForceContext& ctx,
                      const std::array<double, kBeltSegments>& initial_length,
                      const BeltMemories& last, BeltMemories& next, Vec12& Q,

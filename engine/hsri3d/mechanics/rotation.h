@@ -19,6 +19,8 @@ struct EulerFrame {
   Mat3 dA[3];  // dA/dpsi, dA/dtheta, dA/dphi
   Mat3 E;      // (2.3.5): alpha = E * angle rates
   double cos_theta = 1.0;
+  // sin and cos of pitch and roll, kept for euler_rate_bias (one sin/cos per angle)
+  double sin_theta = 0.0, cos_phi = 1.0, sin_phi = 0.0;
 };
 
 // A, its partial derivatives and E at (psi, theta, phi).
@@ -35,5 +37,7 @@ Vec3 euler_angles(const Mat3& A);
 // d/dt(E) * rates: the part of the segment-frame angular acceleration that does not contain the
 // angle accelerations (alpha_dot = E * angle_accel + edot_rates).
 Vec3 euler_rate_bias(const Vec3& angles, const Vec3& rates);
+// The same from a frame's sines and cosines (no trigonometric function evaluated).
+Vec3 euler_rate_bias(const EulerFrame& f, const Vec3& rates);
 
 }  // namespace hsri3d
