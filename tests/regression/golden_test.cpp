@@ -180,6 +180,13 @@ std::string compare_text(const std::string& golden, const std::string& now, bool
       if (!ok) return "line " + std::to_string(line) + ": golden " + ta + ", now " + tb;
       continue;
     }
+    // Runs of blanks are one separator: a printed column right-aligns its number, so a value
+    // printed as 0.0 in one run and 0.1900E-14 in the other differs in its leading blanks.
+    if (golden[i] == ' ' && now[j] == ' ') {
+      while (i < golden.size() && golden[i] == ' ') ++i;
+      while (j < now.size() && now[j] == ' ') ++j;
+      continue;
+    }
     if (golden[i] != now[j]) {
       const size_t ls = golden.rfind('\n', i);
       const size_t b = ls == std::string::npos ? 0 : ls + 1;
@@ -271,6 +278,9 @@ TEST(GoldenComparison, AcceptsAgreementAndFindsDifferences) {
   EXPECT_NE(compare_text(" 12.345\n", " 12.347\n", true), "");
   EXPECT_NE(compare_text(" KNTOT 583\n", " KNTOT 584\n", true), "");
   EXPECT_NE(compare_text("1.5\n", "1.5\n2\n", true), "");
+  // Blanks before a right-aligned number; a number near zero printed in E format.
+  EXPECT_EQ(compare_text("  1.0        0.0  2.0\n", "  1.0 0.1900E-14  2.0\n", true), "");
+  EXPECT_NE(compare_text("  1.0 2.0\n", "  1.02.0\n", true), "");
 }
 
 }  // namespace
