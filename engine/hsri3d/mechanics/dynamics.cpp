@@ -19,6 +19,12 @@ OccupantDynamics::OccupantDynamics(const Model& model, bool literal_negative_for
   memory_.interactions.resize(pairs_.size());
   memory_before_ = memory_;
   trial_next_ = memory_;
+  // Room for every pair touching at once, so that no evaluation allocates.
+  for (Evaluation* ev : {&trial_eval_, &established_eval_}) {
+    ev->contacts.interactions.reserve(pairs_.size());
+    ev->contacts.negative_set_warnings.reserve(pairs_.size());
+  }
+  belt_warnings_.reserve(kBeltSegments);
   // Quantities fixed at t = 0: belt lengths l(0) (2.6.1) and joint angles (2.7.13).
   const BodyKinematics body(geometry_, initial_z(), initial_zd());
   const VehicleState v0 = vehicle_.at(0.0);
@@ -130,9 +136,8 @@ void OccupantDynamics::evaluate(double t, const Vec12& z, const Vec12& zd, bool 
   ev.QJ.setZero();
   add_contact_forces(model_, pairs_, placed_, ctx, memory_.interactions, next.interactions, ev.QC,
                      ev.contacts);
-  std::vector<int> belt_warnings;
   add_belt_forces(model_, ctx, belt_initial_length_, memory_.belts, next.belts, ev.QB, ev.belts,
-                  belt_warnings);
+                  belt_warnings_);
   add_joint_forces(model_, ctx, joint_initial_angles_, ev.QJ, ev.joints);
   // Stage 4: m zdd = Q (2.2.2), m symmetric positive definite away from the singularity.
   const Vec12 Q = ev.QG + ev.QT + ev.QC + ev.QB + ev.QJ;
@@ -185,7 +190,7 @@ void OccupantDynamics::evaluate(double t, const Vec12& z, const Vec12& zd, bool 
                                        "INDEX {:5d}{:5d}",
                                        e, c)});
     }
-    for (int b : belt_warnings) {
+    for (int b : belt_warnings_) {
       if (std::find(warned_belts_.begin(), warned_belts_.end(), b) != warned_belts_.end()) continue;
       warned_belts_.push_back(b);
       messages_.push_back({RunMessage::Kind::Warning, t,

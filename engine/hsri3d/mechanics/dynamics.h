@@ -95,6 +95,7 @@ class OccupantDynamics : public SecondOrderSystem {
   std::function<void(const Evaluation&)> on_establish_;
   std::vector<std::pair<int, int>> warned_interactions_;
   std::vector<int> warned_belts_;
+  std::vector<int> belt_warnings_;  // of the last evaluation
 };
 
 }  // namespace hsri3d
