@@ -7,6 +7,8 @@
 #include <functional>
 #include <sstream>
 
+#include "hsri3d/mechanics/rotation.h"
+
 namespace hsri3d {
 
 using injury::ExceedMode;
@@ -62,18 +64,6 @@ Series resultant(const std::vector<StepSample>& s, const std::function<Vec3(cons
 
 Series scalar(const std::vector<StepSample>& s, const Extract& f, int cfc, double step) {
   return injury::filter_series(channel(s, f), cfc, step);
-}
-
-// Rows of (2.3.3): e_n = A e, so components in the segment system are A times inertial ones.
-Eigen::Matrix3d rotation_from_euler(const Vec3& ypr) {
-  const double cps = std::cos(ypr[0]), sps = std::sin(ypr[0]);
-  const double cth = std::cos(ypr[1]), sth = std::sin(ypr[1]);
-  const double cph = std::cos(ypr[2]), sph = std::sin(ypr[2]);
-  Eigen::Matrix3d A;
-  A << cps * cth, sps * cth, -sth,                                          //
-      cps * sth * sph - sps * cph, sps * sth * sph + cps * cph, cth * sph,  //
-      cps * sth * cph + sps * sph, sps * sth * cph - cps * sph, cth * cph;
-  return A;
 }
 
 // "LEFT SHOULDER BELT", "LEFT SEAT BELT": belt_name with "BELT" once.
@@ -204,8 +194,8 @@ StepSample sample_from_print_point(const Model& model, const PrintPoint& p) {
   const auto& torso = p.segments[static_cast<int>(Segment::Torso)];
   const auto& head = p.segments[static_cast<int>(Segment::Head)];
   s.head_acceleration = head.acceleration;
-  s.head_acceleration_b = rotation_from_euler(head.angles) * head.acceleration;
-  s.chest_acceleration_b = rotation_from_euler(torso.angles) * torso.acceleration;
+  s.head_acceleration_b = euler_matrix(head.angles) * head.acceleration;
+  s.chest_acceleration_b = euler_matrix(torso.angles) * torso.acceleration;
   s.head_angular_acceleration_b = head.angular_acceleration_b;
   s.head_angle_accelerations = head.angle_accelerations;
   for (const auto& i : p.interactions)

@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <set>
 
+#include "hsri3d/mechanics/rotation.h"
+
 namespace hsri3d::channels {
 namespace {
 
@@ -166,18 +168,6 @@ constexpr const char* kContactNames[5] = {"Force", "Deflection Value", "Deflecti
                                           "X-Impact", "Y-Impact"};
 constexpr const char* kContactUnits[5] = {"lb", "in", "in/s", "in", "in"};
 
-// Rows of (2.3.3): the segment axes in inertial components.
-Eigen::Matrix3d euler_rows(const Vec3& a) {
-  double cps = std::cos(a[0]), sps = std::sin(a[0]);
-  double cth = std::cos(a[1]), sth = std::sin(a[1]);
-  double cph = std::cos(a[2]), sph = std::sin(a[2]);
-  Eigen::Matrix3d m;
-  m << cps * cth, sps * cth, -sth,                                          //
-      cps * sth * sph - sps * cph, sps * sth * sph + cps * cph, cth * sph,  //
-      cps * sth * cph + sps * sph, sps * sth * cph - cps * sph, cth * cph;
-  return m;
-}
-
 const InteractionState* find_interaction(const PrintPoint& p, int contact, int ellipsoid) {
   for (const auto& i : p.interactions)
     if (i.contact == contact && i.ellipsoid == ellipsoid) return &i;
@@ -245,7 +235,7 @@ double injury_value(long n, const PrintPoint& p, const Model& m) {
     case 203:
     case 204:
       // Kinematic acceleration of the head c.g. in head components (i2 A-P, j2 lateral, k2 S-I).
-      return (euler_rows(head.angles) * head.acceleration)[n - 202] / kStandardGravity;
+      return (euler_matrix(head.angles) * head.acceleration)[n - 202] / kStandardGravity;
     case 205:
       return head.angular_acceleration_b[1];
     case 206:
@@ -253,7 +243,7 @@ double injury_value(long n, const PrintPoint& p, const Model& m) {
     case 207:
     case 208:
     case 209:
-      return (euler_rows(torso.angles) * torso.acceleration)[n - 207] / kStandardGravity;
+      return (euler_matrix(torso.angles) * torso.acceleration)[n - 207] / kStandardGravity;
     case 210:
       return ellipsoid_force(p, m.designations.chest);
     case 211:
