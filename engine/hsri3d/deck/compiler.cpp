@@ -158,11 +158,6 @@ bool near_equal(double a, double b) {
   return std::fabs(a - b) <= 1e-12 * std::max({1.0, std::fabs(a), std::fabs(b)});
 }
 
-// Stiff and flexible torso defaults of the X card's angular limits (Table 7), degrees.
-constexpr double kLowerStiff[2][3] = {{-70, -60, -40}, {-30, -90, 0}};
-constexpr double kUpperStiff[2][3] = {{70, 60, 40}, {30, 30, 0}};
-constexpr double kLowerFlexible[2][3] = {{-87, -100, -57}, {-47, -120, -17}};
-constexpr double kUpperFlexible[2][3] = {{87, 90, 57}, {47, 50, 17}};
 // The X card form 0 defaults (Table 7), in the order of fields 2-8.
 constexpr double kToleranceDefaults[7] = {1000, 2000, 46, 1800, 1500, 45, 25};
 
@@ -1086,8 +1081,9 @@ void DeckCompiler::resolve_tolerances(Model& m, const CardRecord& z) {
   t.angles_given = angles_given_;
   for (int j = 0; j < 2; ++j)
     for (int a = 0; a < 3; ++a) {
-      const double lo_default = flex ? kLowerFlexible[j][a] : kLowerStiff[j][a];
-      const double hi_default = flex ? kUpperFlexible[j][a] : kUpperStiff[j][a];
+      // The stiff and flexible torso defaults of Table 7 (model/model.h).
+      const double lo_default = flex ? kFlexibleTorsoAngleLower[j][a] : kStiffTorsoAngleLower[j][a];
+      const double hi_default = flex ? kFlexibleTorsoAngleUpper[j][a] : kStiffTorsoAngleUpper[j][a];
       t.angle_lower[j][a] = angle_lower_given_[j][a] != 0.0 ? angle_lower_given_[j][a] : lo_default;
       t.angle_upper[j][a] = angle_upper_given_[j][a] != 0.0 ? angle_upper_given_[j][a] : hi_default;
       if (t.angle_lower[j][a] > t.angle_upper[j][a]) {

@@ -90,13 +90,8 @@ std::string mode_name(ExceedMode m) {
 
 AngleLimits default_angle_limits(bool flexible) {
   AngleLimits a;
-  if (!flexible) {
-    a.lower = {{{-70, -60, -40}, {-30, -90, 0}}};
-    a.upper = {{{70, 60, 40}, {30, 30, 0}}};
-  } else {
-    a.lower = {{{-87, -100, -57}, {-47, -120, -17}}};
-    a.upper = {{{87, 90, 57}, {47, 50, 17}}};
-  }
+  a.lower = flexible ? kFlexibleTorsoAngleLower : kStiffTorsoAngleLower;
+  a.upper = flexible ? kFlexibleTorsoAngleUpper : kStiffTorsoAngleUpper;
   return a;
 }
 

@@ -9,18 +9,9 @@
 
 #include "hsri3d/integration/established_history.h"
 #include "hsri3d/integration/second_order_system.h"
+#include "hsri3d/integration/statistics.h"
 
 namespace hsri3d {
-
-// The report's integration counters (common CNT; debug switch 3).
-struct IntegratorStatistics {
-  long steps = 0;             // KNTOT: established steps of all sizes
-  long evaluations = 0;       // KNTACC: calls of the system's accelerations (ACCEL)
-  long halvings = 0;          // step-size halvings (the starter's included)
-  long doublings = 0;         // step-size doublings (4.4.8)
-  long doubling_refused = 0;  // KNTDUB: convergence good enough to double, other conditions not
-  std::array<long, 21> steps_at_level{};  // ICOUNT: established steps at dt_max / 2^level
-};
 
 // The message of Table 19 for the subdivision limit (printed after "AT TIME = t").
 inline constexpr const char* kSubdivisionLimitMessage =

@@ -202,6 +202,15 @@ struct Designations {
 };
 
 // X card (both forms) with the report's defaults.
+// The X card's default angular limits of the neck and hip (Table 7), degrees:
+// [joint neck=0/hip=1][yaw, pitch, roll], for a stiff and a flexible torso (X form 1, field 8).
+// The one place these numbers live (deck compiler, injury data and the Model's defaults use them).
+using JointAngleLimits = std::array<std::array<double, 3>, 2>;
+inline constexpr JointAngleLimits kStiffTorsoAngleLower{{{-70, -60, -40}, {-30, -90, 0}}};
+inline constexpr JointAngleLimits kStiffTorsoAngleUpper{{{70, 60, 40}, {30, 30, 0}}};
+inline constexpr JointAngleLimits kFlexibleTorsoAngleLower{{{-87, -100, -57}, {-47, -120, -17}}};
+inline constexpr JointAngleLimits kFlexibleTorsoAngleUpper{{{87, 90, 57}, {47, 50, 17}}};
+
 struct InjuryTolerances {
   double severity_index = 1000.0;
   double pitch_concussion = 2000.0;  // rad/s^2
@@ -212,8 +221,8 @@ struct InjuryTolerances {
   double chest_si_accel = 25.0;      // g
   bool flexible_torso = false;       // X form 1, field 8
   // [joint neck=0/hip=1][yaw, pitch, roll] lower and upper limits, degrees
-  std::array<std::array<double, 3>, 2> angle_lower{{{-70, -60, -40}, {-30, -90, 0}}};
-  std::array<std::array<double, 3>, 2> angle_upper{{{70, 60, 40}, {30, 30, 0}}};
+  std::array<std::array<double, 3>, 2> angle_lower = kStiffTorsoAngleLower;
+  std::array<std::array<double, 3>, 2> angle_upper = kStiffTorsoAngleUpper;
   bool angles_given = false;
 };
 

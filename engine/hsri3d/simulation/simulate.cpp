@@ -142,13 +142,7 @@ RunResult simulate(const Model& model, const RunOptions& options) {
     result.stop_reason = e.what();
     result.completed = false;
   }
-  const auto& st = integrator.statistics();
-  result.statistics.steps = st.steps;
-  result.statistics.evaluations = st.evaluations;
-  result.statistics.halvings = st.halvings;
-  result.statistics.doublings = st.doublings;
-  result.statistics.doubling_refused = st.doubling_refused;
-  result.statistics.steps_at_level = st.steps_at_level;
+  result.statistics = integrator.statistics();
   return result;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hsri3d/integration/statistics.h"
 #include "hsri3d/model/model.h"
 
 namespace hsri3d {
@@ -106,14 +107,8 @@ struct RunMessage {
   std::string text;
 };
 
-struct IntegrationStatistics {
-  long steps = 0;        // KNTOT
-  long evaluations = 0;  // KNTACC
-  long halvings = 0;
-  long doublings = 0;
-  long doubling_refused = 0;              // KNTDUB
-  std::array<long, 21> steps_at_level{};  // ICOUNT
-};
+// The integrator's counters, as the run reports them (the same type; the older name kept).
+using IntegrationStatistics = IntegratorStatistics;
 
 struct RunResult {
   Model model;
