@@ -25,17 +25,21 @@ void BM_ReadAndSimulate(benchmark::State& state) {
 }
 BENCHMARK(BM_ReadAndSimulate)->Unit(benchmark::kMillisecond);
 
+// The printed output of a run (input, output and injury data pages), its size in characters.
+size_t print_pages(const Model& m, const RunResult& r, const InjuryReport& injury) {
+  std::ostringstream out;
+  PageWriter pages(out, m.title, "FEB 23, 1971");
+  write_input_pages(pages, m);
+  write_output_pages(pages, r);
+  write_injury_pages(pages, r, injury);
+  return out.str().size();
+}
+
 void BM_ReadSimulateAndPrint(benchmark::State& state) {
   for (auto _ : state) {
     const DeckSet set = read_deck_file(kSampleDeck);
-    const Model& m = set.decks.front();
-    const RunResult r = simulate(m);
-    std::ostringstream out;
-    PageWriter pages(out, m.title, "FEB 23, 1971");
-    write_input_pages(pages, m);
-    write_output_pages(pages, r);
-    write_injury_pages(pages, r, evaluate_injury(r));
-    benchmark::DoNotOptimize(out.str().size());
+    const RunResult r = simulate(set.decks.front());
+    benchmark::DoNotOptimize(print_pages(set.decks.front(), r, evaluate_injury(r)));
   }
 }
 BENCHMARK(BM_ReadSimulateAndPrint)->Unit(benchmark::kMillisecond);
@@ -60,16 +64,10 @@ void BM_RunPerDeck(benchmark::State& state) {
   const std::string stem = (dir / "a045").string();
   for (auto _ : state) {
     const DeckSet set = read_deck_file(kSampleDeck);
-    const Model& m = set.decks.front();
-    const RunResult r = simulate(m);
-    std::ostringstream printout;
-    PageWriter pages(printout, m.title, "FEB 23, 1971");
-    write_input_pages(pages, m);
-    write_output_pages(pages, r);
+    const RunResult r = simulate(set.decks.front());
     const InjuryReport injury = evaluate_injury(r);
-    write_injury_pages(pages, r, injury);
+    benchmark::DoNotOptimize(print_pages(set.decks.front(), r, injury));
     write_results(stem, r, injury_to_json(injury));
-    benchmark::DoNotOptimize(printout.str().size());
   }
   std::filesystem::remove_all(dir);
 }

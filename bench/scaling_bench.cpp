@@ -44,11 +44,16 @@ Model with_pairs(int wanted) {
 
 void BM_SimulatePairs(benchmark::State& state) {
   const Model m = with_pairs(static_cast<int>(state.range(0)));
+  long evaluations = 0;
   for (auto _ : state) {
     const RunResult r = simulate(m);
+    evaluations = r.statistics.evaluations;
     benchmark::DoNotOptimize(r.points.back().time);
   }
+  // Fewer pairs change the run itself (the occupant passes surfaces it no longer meets): compare
+  // the cost per evaluation.
   state.counters["pairs"] = double(tested_pairs(m).size());
+  state.counters["evaluations"] = double(evaluations);
 }
 BENCHMARK(BM_SimulatePairs)->Arg(6)->Arg(12)->Arg(24)->Arg(40)->Unit(benchmark::kMillisecond);
 
