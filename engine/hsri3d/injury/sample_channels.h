@@ -25,8 +25,6 @@ Series resultant(const std::vector<StepSample>& s, const std::function<Vec3(cons
 // One quantity filtered with `cfc` (0: none) on a uniform `step` (0: uniform_step()).
 Series scalar(const std::vector<StepSample>& s, const Extract& f, int cfc, double step);
 
-// Rows of (2.3.3): e_n = A e, so components in the segment system are A times inertial ones.
-Eigen::Matrix3d rotation_from_euler(const Vec3& ypr);
 
 // "LEFT SHOULDER BELT", "LEFT SEAT BELT": belt_name with "BELT" once.
 std::string belt_label(int b);

@@ -3,6 +3,7 @@
 
 #include "hsri3d/injury/injury.h"
 #include "hsri3d/injury/sample_channels.h"
+#include "hsri3d/mechanics/rotation.h"
 
 namespace hsri3d {
 
@@ -38,17 +39,6 @@ Series scalar(const std::vector<StepSample>& s, const Extract& f, int cfc, doubl
   return injury::filter_series(channel(s, f), cfc, step);
 }
 
-Eigen::Matrix3d rotation_from_euler(const Vec3& ypr) {
-  const double cps = std::cos(ypr[0]), sps = std::sin(ypr[0]);
-  const double cth = std::cos(ypr[1]), sth = std::sin(ypr[1]);
-  const double cph = std::cos(ypr[2]), sph = std::sin(ypr[2]);
-  Eigen::Matrix3d A;
-  A << cps * cth, sps * cth, -sth,                                          //
-      cps * sth * sph - sps * cph, sps * sth * sph + cps * cph, cth * sph,  //
-      cps * sth * cph + sps * sph, sps * sth * cph - cps * sph, cth * cph;
-  return A;
-}
-
 std::string belt_label(int b) {
   const std::string n = belt_name(b);
   return n.size() >= 4 && n.compare(n.size() - 4, 4, "BELT") == 0 ? n : n + " BELT";
@@ -56,7 +46,6 @@ std::string belt_label(int b) {
 
 }  // namespace injury
 
-using injury::rotation_from_euler;
 
 StepSample sample_from_print_point(const Model& model, const PrintPoint& p) {
   StepSample s;
@@ -64,8 +53,8 @@ StepSample sample_from_print_point(const Model& model, const PrintPoint& p) {
   const auto& torso = p.segments[static_cast<int>(Segment::Torso)];
   const auto& head = p.segments[static_cast<int>(Segment::Head)];
   s.head_acceleration = head.acceleration;
-  s.head_acceleration_b = rotation_from_euler(head.angles) * head.acceleration;
-  s.chest_acceleration_b = rotation_from_euler(torso.angles) * torso.acceleration;
+  s.head_acceleration_b = euler_matrix(head.angles) * head.acceleration;
+  s.chest_acceleration_b = euler_matrix(torso.angles) * torso.acceleration;
   s.head_angular_acceleration_b = head.angular_acceleration_b;
   s.head_angle_accelerations = head.angle_accelerations;
   for (const auto& i : p.interactions)
