@@ -26,6 +26,7 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(GIF REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 # The engine: one folder per part of the report's system, each its own static library so that
 # a part builds and tests on its own; hsri3d_engine is all of them.
@@ -36,6 +37,7 @@ target_compile_definitions(hsri3d_model INTERFACE HSRI3D_VERSION="${PROJECT_VERS
 
 # part -> the parts it uses
 set(HSRI3D_DEPS_deck "mechanics")
+set(HSRI3D_DEPS_scenario "deck")
 set(HSRI3D_DEPS_mechanics "")
 set(HSRI3D_DEPS_integration "")
 set(HSRI3D_DEPS_simulation "mechanics;integration")
@@ -44,7 +46,7 @@ set(HSRI3D_DEPS_output "simulation;injury")
 set(HSRI3D_DEPS_query "output;simulation")
 set(HSRI3D_DEPS_picture "output;simulation")
 set(HSRI3D_DEPS_report "picture;injury;output;simulation;deck")
-set(HSRI3D_PARTS deck mechanics integration simulation injury output query picture report)
+set(HSRI3D_PARTS deck scenario mechanics integration simulation injury output query picture report)
 set(HSRI3D_PART_TARGETS "")
 foreach(part ${HSRI3D_PARTS})
   file(GLOB part_sources CONFIGURE_DEPENDS engine/hsri3d/${part}/*.cpp)
@@ -72,6 +74,8 @@ if(picture_kind STREQUAL "INTERFACE_LIBRARY")
 else()
   target_link_libraries(hsri3d_picture PUBLIC PkgConfig::CAIRO GIF::GIF)
 endif()
+# Scenarios are read with yaml-cpp (Debian's libyaml-cpp-dev).
+target_link_libraries(hsri3d_scenario PUBLIC yaml-cpp)
 add_library(hsri3d_engine INTERFACE)
 target_link_libraries(hsri3d_engine INTERFACE ${HSRI3D_PART_TARGETS})
 
@@ -116,6 +120,14 @@ if(HSRI3D_TESTS)
       endif()
     endif()
   endforeach()
+  # Every example scenario validates against docs/scenario.schema.json with ajv (npm, installed
+  # by scripts/build.sh); skipped without node/ajv unless CI is set.
+  add_test(NAME scenario_schema COMMAND ${CMAKE_SOURCE_DIR}/tests/scenario/schema/run_check.sh)
+  set_tests_properties(scenario_schema PROPERTIES SKIP_RETURN_CODE 77)
+  # The scenario tests also run the program (convert; runs of decks and of their scenarios).
+  if(TARGET test_scenario)
+    add_dependencies(test_scenario hsri3d)
+  endif()
 endif()
 
 if(HSRI3D_BENCH)

@@ -8,6 +8,10 @@ shift || true
 if [[ -f "$root/web/package.json" ]]; then
   (cd "$root/web" && { [[ -d node_modules ]] || npm ci --no-audit --no-fund --loglevel=error; } && npm run --silent build)
 fi
+# The JSON Schema validator of the scenario tests (ajv), from tests/scenario/schema/package-lock.json.
+if [[ -f "$root/tests/scenario/schema/package.json" ]]; then
+  (cd "$root/tests/scenario/schema" && { [[ -d node_modules ]] || npm ci --no-audit --no-fund --loglevel=error; })
+fi
 # Optimized without debug information by default (faster to build); arguments after the build
 # folder override (e.g. -DCMAKE_BUILD_TYPE=RelWithDebInfo).
 # ccache, when the machine has it, makes rebuilds of unchanged files free.

@@ -3,7 +3,7 @@
 #   --tests  also what the tests need (GoogleTest, Google Benchmark, Chromium for the report test)
 set -euo pipefail
 packages=(cmake g++ make pkg-config libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev
-          libcairo2-dev libgif-dev libgtest-dev libgmock-dev libbenchmark-dev clang-format)
+          libcairo2-dev libgif-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev clang-format)
 # Node.js and npm (for bundling the report's front end): the machine's own when it has them
 # (a Node.js package that bundles npm conflicts with Debian's npm package).
 command -v node > /dev/null || packages+=(nodejs)

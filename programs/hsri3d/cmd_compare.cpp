@@ -6,6 +6,7 @@
 #include "command.h"
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/output/reference_comparison.h"
+#include "hsri3d/scenario/scenario.h"
 #include "hsri3d/simulation/simulate.h"
 
 namespace hsri3d::cli {
@@ -20,7 +21,7 @@ struct CompareArgs {
 const RegisterCommand reg([](CLI::App& app) {
   auto a = std::make_shared<CompareArgs>();
   CLI::App* sub = app.add_subcommand("compare", "Agreement of a run with printed reference tables");
-  sub->add_option("deck", a->deck, "card deck (its first data deck is run)")
+  sub->add_option("deck", a->deck, "card deck or scenario (its first data deck is run)")
       ->required()
       ->check(CLI::ExistingFile);
   sub->add_option("--reference", a->reference, "folder of reference CSV files and slips.csv")
@@ -35,7 +36,7 @@ const RegisterCommand reg([](CLI::App& app) {
   sub->callback([a] {
     DeckSet set;
     try {
-      set = read_deck_file(a->deck);
+      set = read_model_file(a->deck);
     } catch (const DeckError& e) {
       for (const auto& d : e.diagnostics()) std::cerr << d.text() << '\n';
       fail("bad deck; nothing compared", 2);

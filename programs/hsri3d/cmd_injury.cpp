@@ -15,6 +15,7 @@
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/injury/injury.h"
 #include "hsri3d/output/results_csv.h"
+#include "hsri3d/scenario/scenario.h"
 #include "hsri3d/simulation/simulate.h"
 
 namespace hsri3d::cli {
@@ -116,7 +117,7 @@ const RegisterCommand reg([](CLI::App& app) {
   auto a = std::make_shared<InjuryArgs>();
   CLI::App* sub = app.add_subcommand(
       "injury", "Injury data of a run (Table 15 pages 2-5, HIC, 3 ms clip), or of a CSV channel");
-  sub->add_option("deck", a->deck, "card deck (its first data deck is run)")
+  sub->add_option("deck", a->deck, "card deck or scenario (its first data deck is run)")
       ->check(CLI::ExistingFile);
   sub->add_option("--basis", a->basis, "samples of the report's quantities: steps or print")
       ->check(CLI::IsMember({"steps", "print"}));
@@ -149,7 +150,7 @@ const RegisterCommand reg([](CLI::App& app) {
     if (a->deck.empty()) fail("give a DECK or --csv FILE --column NAME", 2);
     DeckSet set;
     try {
-      set = read_deck_file(a->deck);
+      set = read_model_file(a->deck);
     } catch (const DeckError& e) {
       for (const auto& d : e.diagnostics()) std::cerr << d.text() << '\n';
       fail("bad deck; nothing run", 2);

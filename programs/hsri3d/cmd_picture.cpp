@@ -12,6 +12,7 @@
 #include "hsri3d/output/movie_file.h"
 #include "hsri3d/picture/animation.h"
 #include "hsri3d/picture/picture_run.h"
+#include "hsri3d/scenario/scenario.h"
 
 namespace hsri3d::cli {
 namespace {
@@ -92,7 +93,7 @@ void run(const PictureArgs& a, bool relative_given) {
   if (!a.deck.empty()) {
     DeckSet set;
     try {
-      set = read_deck_file(a.deck);
+      set = read_model_file(a.deck);
     } catch (const DeckError& e) {
       for (const auto& d : e.diagnostics()) std::cerr << d.text() << '\n';
       fail(a.deck + ": the deck has errors", 2);
@@ -177,7 +178,8 @@ const RegisterCommand reg([](CLI::App& app) {
       ->check(CLI::Range(64, 8192));
   sub->add_flag("--print", a->print, "Print the thirty points of each frame (IAC = 0 output)");
   sub->add_flag("--no-label", a->no_label, "No time label on the frames");
-  sub->add_option("--deck", a->deck, "The run's deck: draw its contact ellipsoids and surfaces")
+  sub->add_option("--deck", a->deck,
+                  "The run's deck or scenario: draw its contact ellipsoids and surfaces")
       ->check(CLI::ExistingFile);
   sub->add_option("--deck-number", a->deck_number, "Which deck of the file (default 1)");
   sub->callback([a, rel] { run(*a, rel->count() > 0); });

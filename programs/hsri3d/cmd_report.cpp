@@ -10,6 +10,7 @@
 #include "hsri3d/injury/injury.h"
 #include "hsri3d/picture/plot.h"
 #include "hsri3d/report/report.h"
+#include "hsri3d/scenario/scenario.h"
 #include "hsri3d/simulation/simulate.h"
 
 namespace fs = std::filesystem;
@@ -30,7 +31,7 @@ struct ReportArgs {
 void run(const ReportArgs& a) {
   DeckSet set;
   try {
-    set = read_deck_file(a.deck);
+    set = read_model_file(a.deck);
   } catch (const DeckError& e) {
     for (const auto& d : e.diagnostics()) std::cerr << d.text() << '\n';
     fail(a.deck + ": the deck has errors; no report was written", 2);
@@ -78,7 +79,9 @@ const RegisterCommand reg([](CLI::App& app) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* sub = app.add_subcommand(
       "report", "Run a deck and write a self-contained HTML report (charts, injury, 3D motion)");
-  sub->add_option("deck", args->deck, "80-column card deck")->required()->check(CLI::ExistingFile);
+  sub->add_option("deck", args->deck, "80-column card deck or scenario (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   sub->add_option("-o,--output", args->output, "HTML file (default: DECK-stem.html)");
   sub->add_option("--deck-number", args->deck_number, "Which deck of the file (default 1)");
   sub->add_option("--reference", args->reference_dir,

@@ -20,6 +20,7 @@
 #include "hsri3d/output/results_csv.h"
 #include "hsri3d/output/results_json.h"
 #include "hsri3d/output/summary_file.h"
+#include "hsri3d/scenario/scenario.h"
 #include "hsri3d/simulation/simulate.h"
 #include "unit_map.h"
 
@@ -53,7 +54,7 @@ int run(const RunArgs& a) {
   const std::map<int, std::string> units = parse_unit_map(a.units);
   DeckSet set;
   try {
-    set = read_deck_file(a.deck, units);
+    set = read_model_file(a.deck, units);
   } catch (const DeckError& e) {
     for (const auto& d : e.diagnostics()) std::cerr << d.text() << '\n';
     std::cerr << "hsri3d: " << e.error_count() << " error(s) in " << a.deck
@@ -140,7 +141,8 @@ int run(const RunArgs& a) {
 const RegisterCommand reg([](CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "Run the simulator on a card deck (report parts 2, 4)");
-  sub->add_option("deck", args->deck, "80-column card deck (several decks, each ended by Z)")
+  sub->add_option("deck", args->deck,
+                  "80-column card deck (several decks, each ended by Z) or scenario (YAML)")
       ->required()
       ->check(CLI::ExistingFile);
   sub->add_option("-o,--output", args->output, "Folder for the outputs (default: .)");

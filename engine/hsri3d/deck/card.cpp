@@ -51,22 +51,16 @@ const CardField* CardRecord::field(int n) const {
 SourceLocation CardRecord::location(int n) const {
   SourceLocation w = where;
   if (const CardField* f = field(n)) {
+    if (f->at.line > 0) return f->at;
+    if (!key.empty()) return w;  // made from a scenario: the object's place, not card columns
     w.column_begin = f->column_begin;
     w.column_end = f->column_end;
   }
   return w;
 }
 
-namespace {
-
-struct Layout {
-  int number, begin, end;
-  bool text;
-};
-
-// The column layouts of Table 4 (standard) and of the special cards of Table 7.
-std::vector<Layout> layout_of(CardKind kind) {
-  std::vector<Layout> l;
+std::vector<FieldLayout> card_layout(CardKind kind) {
+  std::vector<FieldLayout> l;
   switch (kind) {
     case CardKind::Standard:
       l.push_back({1, 2, 10, false});
@@ -102,8 +96,6 @@ std::vector<Layout> layout_of(CardKind kind) {
   return l;
 }
 
-}  // namespace
-
 CardRecord make_card_record(CardKind kind, char letter, const std::string& line,
                             const SourceLocation& where) {
   CardRecord r;
@@ -114,7 +106,7 @@ CardRecord make_card_record(CardKind kind, char letter, const std::string& line,
   r.where = where;
   r.where.column_begin = 1;
   r.where.column_end = kCardColumns;
-  for (const Layout& l : layout_of(kind)) {
+  for (const FieldLayout& l : card_layout(kind)) {
     CardField f;
     f.number = l.number;
     f.column_begin = l.begin;

@@ -54,6 +54,9 @@ struct CardField {
   std::string problem;  // numeric fields: why it is not a number ("" when it is)
   bool ok() const { return problem.empty(); }
   std::string trimmed() const;  // raw without leading and trailing blanks
+  // A card made from a scenario (scenario/): the key path and the place of the value there.
+  std::string key;
+  SourceLocation at;
 };
 
 struct CardRecord {
@@ -64,12 +67,20 @@ struct CardRecord {
   std::vector<CardField> fields;
   std::vector<CardRecord> special;  // the special reading sequence this card triggered
   bool damaged = false;  // the line had characters that are not card text (reported already)
+  std::string key;       // made from a scenario: the key path of the object it describes
 
   // Field n (1-based, as Table 7 numbers it); nullptr when the card has no such field.
   const CardField* field(int n) const;
   // The location of field n (the card's location with that field's columns).
   SourceLocation location(int n) const;
 };
+
+// The columns of the fields of each kind of card (Table 4, Table 7).
+struct FieldLayout {
+  int number, begin, end;  // field number, 1-based inclusive columns
+  bool text;               // an alphanumeric field
+};
+std::vector<FieldLayout> card_layout(CardKind kind);
 
 // Splits one line into a record of the given kind. `line` must already be checked (printable
 // ASCII, at most 80 non-blank columns); it is blank-padded to 80 columns.

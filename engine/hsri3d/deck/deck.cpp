@@ -9,6 +9,14 @@ namespace hsri3d {
 
 std::string DeckDiagnostic::text() const {
   std::ostringstream s;
+  if (!key.empty()) {
+    s << where.file << ':' << where.line;
+    if (where.column_begin > 0) s << ':' << where.column_begin;
+    s << ": " << (is_error() ? "error" : "warning") << ": " << key;
+    if (!field_meaning.empty()) s << " (" << field_meaning << ')';
+    s << ": " << message;
+    return s.str();
+  }
   s << where.file << ':' << where.line << ": " << (is_error() ? "error" : "warning") << ": ";
   if (card != ' ' && card != '\0') {
     s << "card " << card;
@@ -50,11 +58,10 @@ std::vector<DeckDiagnostic> DiagnosticList::warnings() const {
   return w;
 }
 
-DeckSet read_deck_text(const std::string& text, const std::string& name,
-                       const std::map<int, std::string>& units) {
-  DiagnosticList diagnostics;
+DeckSet compile_card_records(std::vector<CardRecord> cards, const std::string& name,
+                             DiagnosticList& diagnostics) {
   DeckSet set;
-  set.cards = read_card_records(text, name, units, diagnostics);
+  set.cards = std::move(cards);
   DeckCompiler compiler(diagnostics);
   for (const CardRecord& card : set.cards) {
     if (card.kind == CardKind::Standard && card.letter == 'Z') {
@@ -77,6 +84,14 @@ DeckSet read_deck_text(const std::string& text, const std::string& name,
     d.message = "the input holds no data deck (no cards ended by a Z card)";
     diagnostics.add(std::move(d));
   }
+  return set;
+}
+
+DeckSet read_deck_text(const std::string& text, const std::string& name,
+                       const std::map<int, std::string>& units) {
+  DiagnosticList diagnostics;
+  DeckSet set =
+      compile_card_records(read_card_records(text, name, units, diagnostics), name, diagnostics);
   if (diagnostics.error_count() > 0) throw DeckError(diagnostics.items());
   set.warnings = diagnostics.warnings();
   return set;

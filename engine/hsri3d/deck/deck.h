@@ -28,6 +28,11 @@ DeckSet read_deck_file(const std::string& path, const std::map<int, std::string>
 DeckSet read_deck_text(const std::string& text, const std::string& name,
                        const std::map<int, std::string>& units = {});
 
+// Compiles card records (from a deck or a scenario) into their decks; problems go to
+// `diagnostics` (the caller throws).
+DeckSet compile_card_records(std::vector<CardRecord> cards, const std::string& name,
+                             DiagnosticList& diagnostics);
+
 // One line describing a compiled deck (hsri3d check), units labelled.
 std::string deck_summary(const Model& model);
 

@@ -21,6 +21,10 @@ struct DeckDiagnostic {
   int field = 0;              // field number as Table 7 counts it, 0 for the card as a whole
   std::string field_meaning;  // e.g. "anchor x, in"
   std::string message;        // what is wrong and what was expected
+  std::string key;            // a scenario's key path (belts.left_shoulder.slack), "" for decks
+
+  // A scenario diagnostic: "a045.yaml:47:11: error: belts.left_shoulder.slack (slack at t=0,
+  // in): must not be negative, found -1"
 
   // "a045.deck:47: error: card L field 2 (anchor x, in): expected a number, found "1,4" in
   // columns 11-20"

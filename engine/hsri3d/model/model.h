@@ -235,6 +235,9 @@ struct Model {
   std::string title;    // V card
   std::string source;   // deck file
   int deck_number = 1;  // position of this deck in its file (several decks, each ended by Z)
+  // The scenario (YAML, docs/scenario.md) of the whole file this deck belongs to, its run
+  // `deck_number`: what the results carry so that they can be run again. "" when unknown.
+  std::string scenario;
 
   std::array<SegmentProperties, kSegments> segments;
   std::array<Ellipsoid, kMaxEllipsoids> ellipsoids;   // index = number - 1

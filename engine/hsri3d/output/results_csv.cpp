@@ -155,6 +155,7 @@ ResultsFile tabulate(const RunResult& run) {
   t.title = run.model.title;
   t.deck_source = run.model.source;
   t.deck_number = run.model.deck_number;
+  t.scenario = run.model.scenario;
   t.channels = channels::run_channels(run);
   t.times.reserve(run.points.size());
   t.rows.reserve(run.points.size());

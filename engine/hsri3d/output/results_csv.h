@@ -50,6 +50,7 @@ struct ResultsFile {
   std::string title;
   std::string deck_source;
   int deck_number = 1;
+  std::string scenario;  // the scenario of the run's file (JSON summary only), "" when unknown
 
   std::vector<channels::Channel> channels;  // the columns after time
   std::vector<double> times;                // s

@@ -74,6 +74,8 @@ void write_results_json(const std::string& path, const ResultsFile& t) {
       {"first_time_s", t.times.empty() ? nlohmann::json(nullptr) : number(t.times.front())},
       {"last_time_s", t.times.empty() ? nlohmann::json(nullptr) : number(t.times.back())}};
   j["controls"] = t.controls;
+  // The scenario of the run's file: run `deck.number` of it reproduces these results.
+  if (!t.scenario.empty()) j["scenario"] = {{"run", t.deck_number}, {"yaml", t.scenario}};
   j["run"] = {{"completed", t.completed},
               {"stop_time_s", number(t.stop_time)},
               {"stop_reason", t.stop_reason},
@@ -165,6 +167,7 @@ ResultsFile read_results_json(const std::string& path) {
     t.deck_source = j.at("deck").at("source").get<std::string>();
     t.deck_number = j.at("deck").at("number").get<int>();
     t.controls = j.at("controls");
+    if (j.contains("scenario")) t.scenario = j.at("scenario").at("yaml").get<std::string>();
     const auto& run = j.at("run");
     t.run_known = true;
     t.completed = run.at("completed").get<bool>();

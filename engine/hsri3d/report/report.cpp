@@ -230,6 +230,12 @@ std::string input_summary(const RunResult& run) {
                                        run.statistics.halvings, run.statistics.doublings)});
   h += row({"Print points", std::to_string(run.points.size())});
   h += "</table>\n";
+  // The scenario that produced the run: saved as a .yaml file, `hsri3d run` runs it again.
+  if (!m.scenario.empty())
+    h += fmt::format(
+        "<details class=\"scenario\"><summary>Scenario (run {} of the file; save as .yaml and "
+        "<code>hsri3d run</code> it)</summary>\n<pre>{}</pre></details>\n",
+        m.deck_number, html_escape(m.scenario));
 
   h += "<h3>Body segments (A cards)</h3>\n<table>\n";
   h += row({"Segment", "Mass (lb s<sup>2</sup>/in)", "Weight (lb)",

@@ -1,0 +1,30 @@
+#pragma once
+// Small helpers shared by the deck compiler's files (compiler*.cpp): numbers in messages, the
+// closeness of two times, and the defaults of the X card (Table 7).
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace hsri3d::deck_detail {
+
+inline std::string fmt_number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+inline bool near_equal(double a, double b) {
+  return std::fabs(a - b) <= 1e-12 * std::max({1.0, std::fabs(a), std::fabs(b)});
+}
+
+// Stiff and flexible torso defaults of the X card's angular limits (Table 7), degrees.
+constexpr double kLowerStiff[2][3] = {{-70, -60, -40}, {-30, -90, 0}};
+constexpr double kUpperStiff[2][3] = {{70, 60, 40}, {30, 30, 0}};
+constexpr double kLowerFlexible[2][3] = {{-87, -100, -57}, {-47, -120, -17}};
+constexpr double kUpperFlexible[2][3] = {{87, 90, 57}, {47, 50, 17}};
+// The X card form 0 defaults (Table 7), in the order of fields 2-8.
+constexpr double kToleranceDefaults[7] = {1000, 2000, 46, 1800, 1500, 45, 25};
+}  // namespace hsri3d::deck_detail

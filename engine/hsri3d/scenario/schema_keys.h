@@ -1,0 +1,32 @@
+#pragma once
+// The keys a scenario may hold, made from the table of card fields (deck/fields.h) and the few
+// structural keys of the format, as patterns: "*" for a name the scenario chooses
+// (ellipsoids.*.center), "[]" for a list item. The reader checks every key against them (unknown
+// keys, with "did you mean"); the JSON Schema and docs/scenario.md are written from them.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hsri3d::scenario {
+
+struct KeyPattern {
+  std::string pattern;  // "contacts.*.corners[].middle[]"
+  std::string meaning;  // "corner 1 (middle) x, in" or what a structural key is
+  std::string unit;     // unit on the card, "" none
+  std::string choices;  // "behind|in_front", "" none
+  std::string kind;     // "number", "text", "choice", "name", "flag", "integer"
+  char card = ' ';      // the card it fills (' ' structural)
+  int field = 0;
+};
+
+// Every key of one deck (the top of a scenario and each run), in table order.
+const std::vector<KeyPattern>& deck_key_patterns();
+
+// The keys that may stand directly under `pattern` ("" for the top of the scenario).
+std::vector<std::string> keys_under(const std::string& pattern);
+
+// The length a list at `pattern` must have (3 for vectors), or nullopt when any.
+std::optional<std::size_t> fixed_length(const std::string& pattern);
+
+}  // namespace hsri3d::scenario
