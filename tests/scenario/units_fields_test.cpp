@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "hsri3d/deck/compiler.h"
 #include "hsri3d/deck/fields.h"
 #include "hsri3d/scenario/deck_format.h"
 #include "hsri3d/scenario/naming.h"
+#include "hsri3d/scenario/schema.h"
 #include "hsri3d/scenario/schema_keys.h"
 #include "hsri3d/scenario/units.h"
 
@@ -119,6 +122,30 @@ TEST(Naming, KeysFromLabelsAndNearMisses) {
   EXPECT_EQ(scenario::number_in_name("contact", "contact_7"), 7);
   EXPECT_EQ(scenario::did_you_mean("slak", {"slack", "anchor", "damping"}), "slack");
   EXPECT_EQ(scenario::did_you_mean("zebra", {"slack", "anchor", "damping"}), "");
+}
+
+std::string read_source(const std::string& relative) {
+  std::ifstream in(std::string(HSRI3D_SOURCE_DIR) + "/" + relative, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The schema and the key table in docs/ are what the table of card fields gives (hsri3d schema).
+TEST(Fields, TheSchemaAndTheKeyTableInDocsAreWrittenFromTheTable) {
+  EXPECT_EQ(read_source("docs/scenario.schema.json"), scenario_schema().dump(2) + "\n")
+      << "run: build/hsri3d schema > docs/scenario.schema.json";
+  const std::string md = read_source("docs/scenario.md");
+  const std::string begin = "<!-- keys:begin -->\n", end = "<!-- keys:end -->";
+  const auto a = md.find(begin), b = md.find(end);
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_EQ(md.substr(a + begin.size(), b - a - begin.size()), scenario_keys_markdown())
+      << "write build/hsri3d schema --markdown between the markers of docs/scenario.md";
+  // A few keys as the table gives them.
+  EXPECT_NE(scenario_keys_markdown().find("| `belts.*.slack` | slack at t=0, in (negative "
+                                          "preloads) | `in` (in, m, mm, cm, ft) | M 6 |"),
+            std::string::npos);
 }
 
 }  // namespace
