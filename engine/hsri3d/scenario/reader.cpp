@@ -116,6 +116,9 @@ class Reader {
   CardRecord make(CardKind kind, char letter, Fields f, const YAML::Node& node,
                   const std::string& path);
   int width(CardKind kind, int field) const;
+  // The 1-based index of a report's name (torso, head, legs ...), 0 (reported) for another.
+  int model_index(const YAML::Node& key_node, const std::string& path, const char* names,
+                  const std::string& what);
   std::string field_text(CardKind kind, int field, double v) const {
     return format_field_for(kind, field, v);
   }
@@ -144,6 +147,21 @@ class Reader {
   std::map<std::string, int> ellipsoid_numbers_, contact_numbers_;
   std::map<std::string, std::string> a_variant_;
 };
+
+int Reader::model_index(const YAML::Node& key_node, const std::string& path, const char* names,
+                        const std::string& what) {
+  const std::string key = key_node.Scalar();
+  std::vector<std::string> all;
+  for (int i = 1; !spec_name(names, i).empty(); ++i) {
+    all.push_back(spec_name(names, i));
+    if (all.back() == key) return i;
+  }
+  const std::string near = did_you_mean(key, all);
+  error(key_node, path,
+        "the 1971 model has " + what + "; found \"" + key + "\"" +
+            (near.empty() ? "" : " (did you mean " + near + "?)"));
+  return 0;
+}
 
 int Reader::width(CardKind kind, int field) const {
   for (const FieldLayout& l : card_layout(kind))
@@ -323,19 +341,12 @@ int Reader::number_of(std::map<std::string, int>& names, const std::string& kind
 void Reader::segments(const YAML::Node& d, const std::string& prefix, bool first) {
   const YAML::Node segs = d["segments"];
   if (!present(segs)) return;
-  static const char* names[] = {"torso", "head", "legs"};
   for (auto it = segs.begin(); it != segs.end(); ++it) {
     const std::string key = it->first.Scalar();
     const std::string path = join_path(prefix, "segments." + key);
-    const auto found = std::find(std::begin(names), std::end(names), key);
-    if (found == std::end(names)) {
-      const std::string near = did_you_mean(key, {"torso", "head", "legs"});
-      error(it->first, path,
-            "the 1971 model has three segments, torso, head and legs; found \"" + key + "\"" +
-                (near.empty() ? "" : " (did you mean " + near + "?)"));
-      continue;
-    }
-    const int index = static_cast<int>(found - std::begin(names)) + 1;
+    const int index =
+        model_index(it->first, path, "torso|head|legs", "three segments, torso, head and legs");
+    if (index == 0) continue;
     const YAML::Node seg = it->second;
     // The three-segment model joins the head (neck) and the legs (hip) to the torso.
     const YAML::Node parent = lookup(seg, "parent"), joint = lookup(seg, "joint");
@@ -396,19 +407,11 @@ void Reader::ellipsoids(const YAML::Node& d, const std::string& prefix) {
 void Reader::joints(const YAML::Node& d, const std::string& prefix) {
   const YAML::Node js = d["joints"];
   if (!present(js)) return;
-  static const char* names[] = {"neck", "hip"};
   for (auto it = js.begin(); it != js.end(); ++it) {
     const std::string key = it->first.Scalar();
     const std::string path = join_path(prefix, "joints." + key);
-    const auto found = std::find(std::begin(names), std::end(names), key);
-    if (found == std::end(names)) {
-      const std::string near = did_you_mean(key, {"neck", "hip"});
-      error(it->first, path,
-            "the 1971 model has two joints, neck and hip; found \"" + key + "\"" +
-                (near.empty() ? "" : " (did you mean " + near + "?)"));
-      continue;
-    }
-    const int index = static_cast<int>(found - std::begin(names)) + 1;
+    const int index = model_index(it->first, path, "neck|hip", "two joints, neck and hip");
+    if (index == 0) continue;
     const YAML::Node j = it->second;
     const YAML::Node parent = lookup(j, "parent"), child = lookup(j, "child");
     const std::string want_child = index == 1 ? "head" : "legs";
@@ -539,20 +542,13 @@ void Reader::designations(const YAML::Node& d, const std::string& prefix) {
 void Reader::belts(const YAML::Node& d, const std::string& prefix) {
   const YAML::Node bs = d["belts"];
   if (!present(bs)) return;
-  static const char* names[] = {"left_shoulder", "right_shoulder", "left_lap", "right_lap"};
   for (auto it = bs.begin(); it != bs.end(); ++it) {
     const std::string key = it->first.Scalar();
-    const auto found = std::find(std::begin(names), std::end(names), key);
-    if (found == std::end(names)) {
-      const std::string near =
-          did_you_mean(key, {"left_shoulder", "right_shoulder", "left_lap", "right_lap"});
-      error(it->first, join_path(prefix, "belts." + key),
-            "the 1971 model has four belt segments, left_shoulder, right_shoulder, left_lap "
-            "and right_lap; found \"" +
-                key + "\"" + (near.empty() ? "" : " (did you mean " + near + "?)"));
-      continue;
-    }
-    const int index = static_cast<int>(found - std::begin(names)) + 1;
+    const int index = model_index(it->first, join_path(prefix, "belts." + key),
+                                  "left_shoulder|right_shoulder|left_lap|right_lap",
+                                  "four belt segments, left_shoulder, right_shoulder, left_lap "
+                                  "and right_lap");
+    if (index == 0) continue;
     simple('L', "", d, prefix, key, index);
     simple('M', "", d, prefix, key, index);
   }
