@@ -67,6 +67,54 @@ TEST(Examples, A045ScenarioGivesTheDeckResultsBitForBit) {
   EXPECT_EQ(j.at("scenario").at("run").get<int>(), 1);
 }
 
+// Every deck of examples/ and tests/fixtures/, converted by `hsri3d convert` and run: the
+// printed pages, the time history and the summary file are the deck's, bit for bit (their first
+// line names the input file).
+TEST(Examples, EveryDeckAndItsScenarioGiveTheSameResults) {
+  const std::vector<std::string> decks = {
+      "examples/a045.deck", "tests/fixtures/decks/all_cards.deck",
+      "tests/fixtures/decks/energy_conservation.deck", "tests/fixtures/decks/variants.deck"};
+  auto after_first_line = [](const std::string& text) { return text.substr(text.find('\n')); };
+  for (const std::string& deck : decks) {
+    const std::string stem = fs::path(deck).stem().string();
+    const fs::path d = out_dir(stem + "_deck"), y = out_dir(stem + "_yaml");
+    // all_cards.deck reads logical unit 1 (Q card); a run writes its movie file there, so
+    // the run reads a copy.
+    std::string units;
+    if (stem == "all_cards") {
+      fs::copy_file(source("tests/fixtures/decks/all_cards_unit1.deck"), d / "unit1.deck");
+      units = "--unit 1=" + (d / "unit1.deck").string();
+    }
+    const std::string yaml = (y / (stem + ".yaml")).string();
+    std::string out;
+    ASSERT_EQ(test::run_program("convert " + source(deck) + " -o " + yaml + " " + units, out), 0)
+        << out;
+    // The same exit code (all_cards.deck's run stops with a fatal error, code 3).
+    const int code = test::run_program("run " + source(deck) + " -o " + d.string() + " " + units +
+                                           " --quiet --date \"JAN 1, 1971\"",
+                                       out);
+    EXPECT_TRUE(code == 0 || code == 3) << out;
+    EXPECT_EQ(test::run_program(
+                  "run " + yaml + " -o " + y.string() + " --quiet --date \"JAN 1, 1971\"", out),
+              code)
+        << out;
+    int compared = 0;
+    for (const auto& f : fs::directory_iterator(d)) {
+      const std::string name = f.path().filename().string(), ext = f.path().extension().string();
+      if (ext == ".txt") {
+        EXPECT_EQ(read_text(f.path().string()), read_text((y / name).string())) << deck;
+        ++compared;
+      } else if (ext == ".csv") {  // its first line names the input file
+        EXPECT_EQ(after_first_line(read_text(f.path().string())),
+                  after_first_line(read_text((y / name).string())))
+            << deck << ": " << name;
+        ++compared;
+      }
+    }
+    EXPECT_GE(compared, 2) << deck;
+  }
+}
+
 TEST(Examples, LateralSledLoadsTheDoor) {
   const fs::path d = out_dir("lateral_sled");
   run("examples/lateral_sled.yaml", d);
