@@ -4,8 +4,8 @@
 # frontal crash, run three times with more and more slack in the shoulder belt: the first run is
 # the whole scenario, each later run (runs:) says only what it changes, as the report's later
 # data decks do. `hsri3d run` writes belt_slack_variants-1, -2 and -3.
-# tests/scenario/examples_test.cpp runs it and checks that the head goes further forward, and
-# the shoulder belt loads later, the more slack the belt has.
+# tests/scenario/examples_test.cpp runs it and checks that the head goes further forward (by
+# more than an inch a run) the more slack the belt has.
 #
 # Vehicle axes (report 2.3): x forward, y right, z down.
 hsri3d_scenario: 1
