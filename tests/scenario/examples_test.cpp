@@ -67,6 +67,21 @@ TEST(Examples, A045ScenarioGivesTheDeckResultsBitForBit) {
   EXPECT_EQ(j.at("scenario").at("run").get<int>(), 1);
 }
 
+TEST(Examples, TheHtmlReportCarriesItsScenario) {
+  const fs::path d = out_dir("report");
+  std::string out;
+  ASSERT_EQ(test::run_program("report " + source("examples/lateral_sled.yaml") + " -o " +
+                                  (d / "lateral_sled.html").string(),
+                              out),
+            0)
+      << out;
+  const std::string html = read_text((d / "lateral_sled.html").string());
+  EXPECT_NE(html.find("<details class=\"scenario\">"), std::string::npos);
+  // The scenario as written, HTML-escaped ("&quot;" for its quotes).
+  EXPECT_NE(html.find("title: &quot;LATERAL SLED TEST, 15 G, LAP BELT, RIGID DOOR&quot;"),
+            std::string::npos);
+}
+
 // Every deck of examples/ and tests/fixtures/, converted by `hsri3d convert` and run: the
 // printed pages, the time history and the summary file are the deck's, bit for bit (their first
 // line names the input file).
