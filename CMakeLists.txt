@@ -40,6 +40,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # ISO-MME data sets arrive as zip files (testdata/).
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(GIF REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 # The engine: one folder per part of the report's system, each its own static library so that
 # a part builds and tests on its own; hsri3d_engine is all of them.
@@ -52,6 +53,7 @@ target_compile_definitions(hsri3d_model INTERFACE HSRI3D_VERSION="${PROJECT_VERS
 
 # part -> the parts it uses
 set(HSRI3D_DEPS_deck "mechanics")
+set(HSRI3D_DEPS_scenario "deck")
 set(HSRI3D_DEPS_mechanics "")
 set(HSRI3D_DEPS_integration "")
 set(HSRI3D_DEPS_simulation "mechanics;integration")
@@ -62,8 +64,8 @@ set(HSRI3D_DEPS_picture "output;simulation;mechanics")
 set(HSRI3D_DEPS_testdata "output;injury")
 set(HSRI3D_DEPS_correlation "testdata;injury")
 set(HSRI3D_DEPS_report "picture;injury;output;simulation;deck;mechanics")
-set(HSRI3D_PARTS deck mechanics integration simulation injury output query picture testdata correlation
-    report)
+set(HSRI3D_PARTS deck scenario mechanics integration simulation injury output query picture testdata
+    correlation report)
 set(HSRI3D_PART_TARGETS "")
 foreach(part ${HSRI3D_PARTS})
   file(GLOB part_sources CONFIGURE_DEPENDS engine/hsri3d/${part}/*.cpp)
@@ -92,6 +94,8 @@ else()
   target_link_libraries(hsri3d_picture PUBLIC PkgConfig::CAIRO GIF::GIF)
 endif()
 target_link_libraries(hsri3d_testdata PUBLIC PkgConfig::LIBZIP)
+# Scenarios are read with yaml-cpp (Debian's libyaml-cpp-dev).
+target_link_libraries(hsri3d_scenario PUBLIC yaml-cpp)
 add_library(hsri3d_engine INTERFACE)
 target_link_libraries(hsri3d_engine INTERFACE ${HSRI3D_PART_TARGETS})
 
@@ -141,6 +145,14 @@ if(HSRI3D_TESTS)
       endif()
     endif()
   endforeach()
+  # Every example scenario validates against docs/scenario.schema.json with ajv (npm, installed
+  # by scripts/build.sh); skipped without node/ajv unless CI is set.
+  add_test(NAME scenario_schema COMMAND ${CMAKE_SOURCE_DIR}/tests/scenario/schema/run_check.sh)
+  set_tests_properties(scenario_schema PROPERTIES SKIP_RETURN_CODE 77)
+  # The scenario tests also run the program (convert; runs of decks and of their scenarios).
+  if(TARGET test_scenario)
+    add_dependencies(test_scenario hsri3d)
+  endif()
 endif()
 
 if(HSRI3D_FUZZ)

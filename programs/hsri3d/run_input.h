@@ -9,6 +9,7 @@
 
 #include "command.h"
 #include "hsri3d/deck/deck.h"
+#include "hsri3d/scenario/scenario.h"
 #include "hsri3d/output/results_json.h"
 #include "hsri3d/simulation/simulate.h"
 
@@ -34,7 +35,7 @@ inline RunInput load_run_input(const std::string& path, int deck_number = 1) {
   }
   DeckSet set;
   try {
-    set = read_deck_file(path);
+    set = read_model_file(path);
   } catch (const DeckError& e) {
     for (const auto& d : e.diagnostics()) std::cerr << d.text() << '\n';
     fail(path + ": the deck has errors", kExitBadInput);

@@ -1,7 +1,7 @@
 #pragma once
 // Channels of the injury samples (StepSample): one quantity over the samples as a Series,
-// optionally filtered, and the rotation of (2.3.3) that takes inertial components into a
-// segment's. Shared by the report's tolerance checks and the modern criteria.
+// optionally filtered (the rotation of (2.3.3) into a segment's components is
+// mechanics/rotation.h). Shared by the report's tolerance checks and the modern criteria.
 
 #include <Eigen/Dense>
 #include <functional>
