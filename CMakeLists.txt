@@ -61,7 +61,7 @@ set(HSRI3D_DEPS_injury "simulation;mechanics")
 set(HSRI3D_DEPS_output "simulation;injury;mechanics")
 set(HSRI3D_DEPS_query "output;simulation")
 set(HSRI3D_DEPS_picture "output;simulation;mechanics")
-set(HSRI3D_DEPS_testdata "output;injury")
+set(HSRI3D_DEPS_testdata "output;injury;simulation")
 set(HSRI3D_DEPS_correlation "testdata;injury")
 set(HSRI3D_DEPS_report "picture;injury;output;simulation;deck;mechanics")
 set(HSRI3D_PARTS deck scenario mechanics integration simulation injury output query picture testdata

@@ -25,7 +25,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME hsri3d-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-  "hsri3d (= ${PROJECT_VERSION}), libeigen3-dev (>= 3.4), libfmt-dev, nlohmann-json3-dev (>= 3), libcairo2-dev, libgif-dev, pkg-config")
+  "hsri3d (= ${PROJECT_VERSION}), libeigen3-dev (>= 3.4), libfmt-dev, nlohmann-json3-dev (>= 3), libcairo2-dev, libgif-dev, libyaml-cpp-dev, libzip-dev, pkg-config")
 if(TARGET hsri3d_python)
   list(APPEND CPACK_COMPONENTS_ALL python)
   set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-hsri3d)

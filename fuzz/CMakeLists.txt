@@ -4,10 +4,6 @@
 #
 # One target per reader: fuzz/<name>_fuzz.cpp -> hsri3d_fuzz_<name>. scripts/fuzz.sh lists
 # each target's seed files (examples/, tests/fixtures/).
-#
-# The scenario reader (YAML) gets its target here once it exists: scenario_fuzz.cpp, reading
-# the fuzzed text as a scenario file and accepting only the reader's own named error, with its
-# seeds (the scenario examples) added to scripts/fuzz.sh's table.
 file(GLOB HSRI3D_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
 add_custom_target(hsri3d_fuzz_all)
 foreach(source ${HSRI3D_FUZZ_SOURCES})

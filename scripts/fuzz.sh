@@ -26,14 +26,16 @@ declare -A seeds=(
   [peek_file]="tests/fixtures/pictures/*.peek"
   [boundary_file]="tests/fixtures/pictures/*.bounds"
   [talk3]="tests/fixtures/talk3/*.txt"
+  [scenario]="examples/*.yaml tests/fixtures/scenarios/*.yaml"
 )
-# The scenario reader's target (fuzz/scenario_fuzz.cpp) joins this table with its seeds.
 targets=("$@")
 ((${#targets[@]})) || targets=(deck_cards deck_compile deck_run results_csv results_json
-                                summary_file movie_file peek_file boundary_file talk3)
+                                summary_file movie_file peek_file boundary_file talk3 scenario)
 
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# Paths inside the checkout are hashed relative to it, so clones in other folders share hits.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 cmake -S "$root" -B "$dir" -G "Unix Makefiles" -DCMAKE_CXX_COMPILER=clang++ -DHSRI3D_FUZZ=ON \
   -DHSRI3D_TESTS=OFF -DHSRI3D_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" "${launcher[@]}" \

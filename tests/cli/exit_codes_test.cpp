@@ -70,8 +70,9 @@ class ExitCodes : public ::testing::Test {
 };
 fs::path ExitCodes::dir;
 
-const std::vector<std::string> kSubcommands = {
-    "run", "check", "query", "picture", "report", "compare", "injury", "export mme", "correlate"};
+const std::vector<std::string> kSubcommands = {"run",       "check",   "query",  "picture",
+                                               "report",    "compare", "injury", "export mme",
+                                               "correlate", "convert"};
 
 TEST_F(ExitCodes, HelpAndVersionAreDone) {
   EXPECT_EQ(code("--version"), 0);
@@ -92,6 +93,7 @@ TEST_F(ExitCodes, MissingFilesAreBadInput) {
     EXPECT_EQ(code(std::string(s) + " " + none), 2) << s;
   EXPECT_EQ(code("compare " + none + " --reference " + kReference), 2);
   EXPECT_EQ(code("export mme " + none + " -o " + path("mme-none")), 2);
+  EXPECT_EQ(code("convert " + none + " -o " + path("none.yaml")), 2);
   EXPECT_EQ(code("correlate " + none + " " + kSource + "/examples/a045-test"), 2);
   EXPECT_EQ(code("correlate " + kDeck + " " + none), 2);
   EXPECT_EQ(code("compare " + kDeck + " --reference " + none), 2);
@@ -102,6 +104,8 @@ TEST_F(ExitCodes, BadFilesAreBadInput) {
   EXPECT_EQ(code("run " + bad + " -o " + path("bad-out")), 2);
   EXPECT_FALSE(fs::exists(path("bad-out") + "/bad.txt"));  // nothing runs on a bad deck
   EXPECT_EQ(code("check " + bad), 2);
+  EXPECT_EQ(code("convert " + bad + " -o " + path("bad.yaml")), 2);
+  EXPECT_FALSE(fs::exists(path("bad.yaml")));
   EXPECT_EQ(code("report " + bad + " -o " + path("bad.html")), 2);
   EXPECT_EQ(code("injury " + bad), 2);
   EXPECT_EQ(code("compare " + bad + " --reference " + kReference), 2);
@@ -114,6 +118,8 @@ TEST_F(ExitCodes, BadFilesAreBadInput) {
 
 TEST_F(ExitCodes, WorkDoneIsZero) {
   EXPECT_EQ(code("check " + kDeck), 0);
+  EXPECT_EQ(code("convert " + kDeck + " -o " + path("a045.yaml")), 0);
+  EXPECT_EQ(code("check " + path("a045.yaml")), 0);
   EXPECT_EQ(code("query " + path("a045.json") + " --list"), 0);
   EXPECT_EQ(code("picture " + path("a045.movie") + " --begin 0 --final 0.01 --svg " + path("svg")),
             0);

@@ -15,6 +15,7 @@
 #include "hsri3d/simulation/simulate.h"
 #include "hsri3d/testdata/export_channels.h"
 #include "hsri3d/testdata/test_data.h"
+#include "prerequisite.h"
 #include "run_command.h"
 
 using namespace hsri3d;
@@ -187,8 +188,8 @@ TEST(CorrelateProgram, BadDataSetExitsTwoNamingTheFile) {
 }
 
 TEST(ReportProgram, TestCurvesOverlaidWithTheirRatings) {
-  if (!fs::exists(std::string(HSRI3D_SOURCE_DIR) + "/web/dist/report.bundle.js"))
-    GTEST_SKIP() << "web bundle not built: cd web && npm ci && npm run build";
+  HSRI3D_REQUIRE(fs::exists(std::string(HSRI3D_SOURCE_DIR) + "/web/dist/report.bundle.js"),
+                 "web bundle not built: cd web && npm ci && npm run build");
   const fs::path dir = scratch("report");
   const std::string html = (dir / "a045.html").string();
   std::string out;

@@ -146,7 +146,7 @@ TEST(Report, TestOverlaysAndTheRatingsTable) {
       EXPECT_EQ(c["unit"], "m/(s*s)");
     }
   EXPECT_EQ(overlays, 2);
-  if (!bundle_built()) GTEST_SKIP() << "web bundle not built: cd web && npm ci && npm run build";
+  HSRI3D_REQUIRE(bundle_built(), "web bundle not built: cd web && npm ci && npm run build");
   const std::string html = report_html(test::hand_run(), sample_injury(), o);
   EXPECT_NE(html.find("<table id=\"ratings\">"), std::string::npos);
   EXPECT_NE(html.find("<td>0.880</td><td>good</td><td>1.7</td>"), std::string::npos);
