@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "command.h"
-#include "hsri3d/output/results_csv.h"
 #include "hsri3d/deck/deck.h"
+#include "hsri3d/output/results_csv.h"
 #include "hsri3d/scenario/scenario.h"
 #include "unit_map.h"
 

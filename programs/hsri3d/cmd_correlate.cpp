@@ -65,10 +65,12 @@ void run(const CorrelateArgs& a) {
     fail("--map " + a.map + ": no such file", kExitBadInput);
   const testdata::TestData test = read_test_or_fail(a.test);
   if (a.summary && std::filesystem::path(a.run).extension() != ".json")
-    fail("--summary: RUN must be the run's JSON summary (run.json), where the ratings go", kExitBadInput);
+    fail("--summary: RUN must be the run's JSON summary (run.json), where the ratings go",
+         kExitBadInput);
   RunInput in = load_run_input(a.run, a.deck_number);
   if (!a.report.empty() && !in.run)
-    fail("-o/--report: the HTML report needs RUN to be a deck (it shows the motion)", kExitBadInput);
+    fail("-o/--report: the HTML report needs RUN to be a deck (it shows the motion)",
+         kExitBadInput);
   const correlation::Correlation result =
       rate_against_test(in.table, in.run ? &*in.run : nullptr, test, tc);
   const correlation::CorrelationOptions& co = tc.options;

@@ -50,7 +50,8 @@ void run(const ExportArgs& a) {
   data.mme_lines.insert(data.mme_lines.begin() + 2, {"Test number", name});
   try {
     data.channels = testdata::export_channels(in.table, in.run ? &*in.run : nullptr, o);
-    if (data.channels.empty()) fail(a.run + ": none of the exported channels is in the run", kExitBadInput);
+    if (data.channels.empty())
+      fail(a.run + ": none of the exported channels is in the run", kExitBadInput);
     testdata::write_mme(a.output, name, data, a.digits);
   } catch (const testdata::TestDataError& e) {
     fail(e.what(), kExitBadInput);

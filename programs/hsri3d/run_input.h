@@ -9,8 +9,8 @@
 
 #include "command.h"
 #include "hsri3d/deck/deck.h"
-#include "hsri3d/scenario/scenario.h"
 #include "hsri3d/output/results_json.h"
+#include "hsri3d/scenario/scenario.h"
 #include "hsri3d/simulation/simulate.h"
 
 namespace hsri3d::cli {

@@ -299,8 +299,7 @@ std::vector<CardSpec> make_specs() {
       {num(1, "velocity_convergence", "velocity convergence parameter", "", R::Positive, 0.005),
        num(2, "time_epsilon", "time epsilon, s", "s", R::NonNegative, 1e-6),
        whole(3, "max_subdivisions", "maximum number of subdivisions of the maximum step", 0,
-             kMaxSubdivisions, "",
-             10),
+             kMaxSubdivisions, "", 10),
        num(4, "execution_time_limit", "execution time limit, min", "min", R::NonNegative)}));
   {
     std::vector<FieldSpec> f;

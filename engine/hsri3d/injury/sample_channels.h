@@ -25,7 +25,6 @@ Series resultant(const std::vector<StepSample>& s, const std::function<Vec3(cons
 // One quantity filtered with `cfc` (0: none) on a uniform `step` (0: uniform_step()).
 Series scalar(const std::vector<StepSample>& s, const Extract& f, int cfc, double step);
 
-
 // "LEFT SHOULDER BELT", "LEFT SEAT BELT": belt_name with "BELT" once.
 std::string belt_label(int b);
 

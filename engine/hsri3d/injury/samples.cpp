@@ -46,7 +46,6 @@ std::string belt_label(int b) {
 
 }  // namespace injury
 
-
 StepSample sample_from_print_point(const Model& model, const PrintPoint& p) {
   StepSample s;
   s.time = p.time;
