@@ -4,6 +4,13 @@
 
 namespace hsri3d::scenario {
 
+Tree::Tree() = default;
+Tree::~Tree() = default;
+Tree::Tree(const Tree&) = default;
+Tree::Tree(Tree&&) noexcept = default;
+Tree& Tree::operator=(const Tree&) = default;
+Tree& Tree::operator=(Tree&&) noexcept = default;
+
 Tree& Tree::child(const std::string& key) {
   kind = Kind::Map;
   for (auto& [k, v] : map)

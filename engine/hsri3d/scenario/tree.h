@@ -22,6 +22,15 @@ struct Tree {
   const Tree* find(const std::string& key) const;
   Tree& item(std::size_t i);  // creates items up to i (and makes this a list)
   bool empty() const { return kind == Kind::None; }
+
+  // Defined in tree.cpp, where Tree is complete: the map's entries hold a Tree, and clang with
+  // libstdc++ refuses to instantiate their destructor inside the class.
+  Tree();
+  ~Tree();
+  Tree(const Tree&);
+  Tree(Tree&&) noexcept;
+  Tree& operator=(const Tree&);
+  Tree& operator=(Tree&&) noexcept;
 };
 
 // Sets the scalar at `path` (keys separated by '.', list items as [n]), creating what is missing.
