@@ -14,12 +14,14 @@ phase "normal tests"
 ctest --test-dir "$root/build" --output-on-failure -j"$jobs"
 phase "sanitizer build"
 # The sanitizer build: unoptimized, without debug information to save build time (reports then
-# name functions, not lines; rebuild with -g to get lines).
+# name functions, not lines; rebuild with -g to get lines). The kill-safety test (fifty decks
+# killed ten times: file handling, not memory) runs in the normal build only; unoptimized under
+# the sanitizers it alone would take minutes.
 "$root/scripts/build.sh" "$root/build-sanitize" -DHSRI3D_SANITIZE=ON -DHSRI3D_BENCH=OFF \
   -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions="$root/tests/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$root/build-sanitize" --output-on-failure -j"$jobs"
+  ctest --test-dir "$root/build-sanitize" --output-on-failure -j"$jobs" -E '^KillSafety\.'
 phase "fuzzing (30 s per target)"
 "$root/scripts/fuzz.sh" 30
 phase "done"
