@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fails when a tracked file refers to ../shared (the developers' working library beside the
+# Fails when a tracked file refers to the developers' working library beside the
 # checkout): a user's clone has nothing beside it, so the build, the tests and a run must not
 # read from there. Run by ctest (test `standalone_clone`).
 set -euo pipefail
@@ -9,11 +9,12 @@ if git rev-parse --is-inside-work-tree > /dev/null 2>&1; then
 else
   files=$(find . -type f -not -path './build*' -not -path './web/node_modules/*' -not -path './.git/*')
 fi
-# This script names the pattern itself.
-hits=$(printf '%s\n' "$files" | grep -v '^scripts/check-standalone.sh$' | xargs grep -l '\.\./shared' || true)
+# The pattern is written in two pieces so that this script does not match itself.
+pattern='\.\.''/shared'
+hits=$(printf '%s\n' "$files" | xargs grep -l "$pattern" || true)
 if [[ -n "$hits" ]]; then
-  echo "these files refer to ../shared, which a clone does not have:"
+  echo "these files refer to the shared library beside the checkout, which a clone does not have:"
   printf '%s\n' "$hits"
   exit 1
 fi
-echo "no tracked file refers to ../shared"
+echo "no tracked file refers to the shared library beside the checkout"
