@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Fails when a tracked file refers to the developers' working library beside the
-# checkout): a user's clone has nothing beside it, so the build, the tests and a run must not
+# Fails when a tracked file refers to the developers' working library beside the checkout: a
+# user's clone has nothing beside it, so the build, the tests and a run must not
 # read from there. Run by ctest (test `standalone_clone`).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
