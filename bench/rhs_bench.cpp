@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "hsri3d/integration/integrator.h"
-#include "hsri3d/mechanics/dynamics.h"
+#include "hsri3d/simulation/occupant_system.h"
 #include "sample_run.h"
 
 namespace hsri3d::bench {
@@ -12,10 +12,13 @@ namespace {
 
 void BM_RightHandSide(benchmark::State& state) {
   const Model& m = sample_model();
-  OccupantDynamics dynamics(m);
+  const ThreeSegmentOccupant occupant(m);
+  State run_state = State::initial(occupant);
+  OccupantSystem dynamics(occupant, run_state.occupant);
   Integrator integrator(dynamics,
-                        IntegratorSettings::from_controls(m.controls, m.effective_time_epsilon()));
-  integrator.start(0.0, dynamics.initial_z(), dynamics.initial_zd());
+                        IntegratorSettings::from_controls(m.controls, m.effective_time_epsilon()),
+                        run_state.integration);
+  integrator.start(0.0, occupant.initial_z(), occupant.initial_zd());
   const double t = 0.065, eps = m.effective_time_epsilon();
   while (integrator.time() < t - eps) integrator.step();
   const VecX z = integrator.z(), zd = integrator.zd();
@@ -25,8 +28,9 @@ void BM_RightHandSide(benchmark::State& state) {
     benchmark::DoNotOptimize(zdd.data());
     benchmark::ClobberMemory();
   }
-  state.counters["touching"] = double(dynamics.established().contacts.interactions.size());
-  state.counters["neck_stop_moment"] = dynamics.established().joints[0].stop_moment.norm();
+  const Evaluation& established = run_state.occupant.established;
+  state.counters["touching"] = double(established.contacts.interactions.size());
+  state.counters["neck_stop_moment"] = established.joints[0].stop_moment.norm();
 }
 BENCHMARK(BM_RightHandSide)->Unit(benchmark::kMicrosecond);
 

@@ -124,7 +124,8 @@ TEST(BesselHalving, ExactToDegreeSix) {
     FunctionSystem sys = polynomial_system(m);
     IntegratorStatistics stats;
     const VecX mu = VecX::Ones(1);
-    StepContext ctx(sys, h, TimeGrid{0.0, dt_old}, 10, mu, 1.0, 0.0, stats);
+    int level = 0;
+    StepContext ctx(sys, h, TimeGrid{0.0, dt_old}, 10, mu, 1.0, 0.0, stats, level);
     ctx.halve_step();
     BesselHalving halving(1);
     halving.apply(ctx);

@@ -11,7 +11,7 @@
 
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/integration/integrator.h"
-#include "hsri3d/mechanics/dynamics.h"
+#include "hsri3d/simulation/occupant_system.h"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -52,10 +52,13 @@ namespace {
 TEST(Allocation, NoneInTheRightHandSideOrAnAcceptedStepAfterWarmUp) {
   const Model m =
       read_deck_file(std::string(HSRI3D_SOURCE_DIR) + "/examples/a045.deck").decks.at(0);
-  OccupantDynamics dynamics(m);
+  const ThreeSegmentOccupant occupant(m);
+  State state = State::initial(occupant);
+  OccupantSystem dynamics(occupant, state.occupant);
   Integrator integrator(dynamics,
-                        IntegratorSettings::from_controls(m.controls, m.effective_time_epsilon()));
-  integrator.start(0.0, dynamics.initial_z(), dynamics.initial_zd());
+                        IntegratorSettings::from_controls(m.controls, m.effective_time_epsilon()),
+                        state.integration);
+  integrator.start(0.0, occupant.initial_z(), occupant.initial_zd());
   const double eps = m.effective_time_epsilon();
   while (integrator.time() < 0.05 - eps) integrator.step();
 

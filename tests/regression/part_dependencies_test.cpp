@@ -58,12 +58,9 @@ std::map<std::pair<std::string, std::string>, std::string> includes_of_other_par
 }
 
 // Includes against the intended layering, kept until they are mended (docs/performance.md).
-const std::set<std::pair<std::string, std::string>> kKnownExceptions = {
-    // the force elements fill the records' BeltState, JointState, InteractionState and print to
-    // the P-card debug stream; OccupantDynamics implements the integrators' contract
-    {"mechanics", "simulation"},
-    {"mechanics", "integration"},
-};
+// None are left: the mechanics know only the Model, their own outcomes and the DebugSink
+// interface; the run (simulation/) puts them behind the integrators' contract.
+const std::set<std::pair<std::string, std::string>> kKnownExceptions = {};
 
 TEST(PartDependencies, EveryIncludeOfAnotherPartIsListedInCMakeLists) {
   const auto deps = listed_dependencies();

@@ -28,10 +28,7 @@ const AdamsForm& adams_moulton_form(int points) {
 }
 
 AdamsMoulton::AdamsMoulton(int dimension)
-    : p_(VecX::Zero(dimension)),
-      pd_(VecX::Zero(dimension)),
-      pcx_(VecX::Zero(dimension)),
-      pcv_(VecX::Zero(dimension)) {}
+    : PredictorCorrector(dimension), p_(VecX::Zero(dimension)), pd_(VecX::Zero(dimension)) {}
 
 void AdamsMoulton::predict(const EstablishedHistory& h, double dt, VecX& z, VecX& zd) {
   adams_moulton_form(h.size()).predict(h, dt, z, zd);
@@ -47,8 +44,8 @@ void AdamsMoulton::correct(const EstablishedHistory& h, double dt, const VecX& z
 }
 
 void AdamsMoulton::accepted(const VecX& z, const VecX& zd) {
-  pcx_ = p_ - z;
-  pcv_ = pd_ - zd;
+  memory().pcx = p_ - z;
+  memory().pcv = pd_ - zd;
 }
 
 }  // namespace hsri3d

@@ -23,12 +23,9 @@ class AdamsMoulton final : public PredictorCorrector {
   void predict(const EstablishedHistory& h, double dt, VecX& z, VecX& zd) override;
   void correct(const EstablishedHistory& h, double dt, const VecX& zdd, VecX& z, VecX& zd) override;
   void accepted(const VecX& z, const VecX& zd) override;
-  const VecX& predicted_minus_corrected_z() const override { return pcx_; }
-  const VecX& predicted_minus_corrected_zd() const override { return pcv_; }
 
  private:
-  VecX p_, pd_;     // the first prediction of the current step
-  VecX pcx_, pcv_;  // P - C of the last accepted step
+  VecX p_, pd_;  // the first prediction of the current step
 };
 
 }  // namespace hsri3d

@@ -83,12 +83,26 @@ std::unique_ptr<PredictorCorrector> make_predictor_corrector(PredictorCorrectorM
 }  // namespace
 
 Integrator::Integrator(SecondOrderSystem& system, IntegratorSettings settings)
+    : Integrator(system, std::move(settings), std::make_unique<IntegratorState>(system.size()),
+                 nullptr) {}
+
+Integrator::Integrator(SecondOrderSystem& system, IntegratorSettings settings,
+                       IntegratorState& state)
+    : Integrator(system, std::move(settings), nullptr, &state) {}
+
+Integrator::Integrator(SecondOrderSystem& system, IntegratorSettings settings,
+                       std::unique_ptr<IntegratorState> own, IntegratorState* bound)
     : system_(system),
       settings_(std::move(settings)),
-      history_(system.size()),
+      own_state_(std::move(own)),
+      state_(bound ? *bound : *own_state_),
       halving_(system.size()),
       trial_(system.size()) {
   const int n = system.size();
+  if (state_.history.dimension() != n || state_.predictor.pcx.size() != n)
+    throw std::invalid_argument("integrator state: made for " +
+                                std::to_string(state_.history.dimension()) +
+                                " coordinates, the system has " + std::to_string(n));
   if (!(settings_.dt_max > 0.0)) throw std::invalid_argument("maximum time step must be positive");
   if (!(settings_.dt_print > 0.0)) throw std::invalid_argument("print time step must be positive");
   const double multiple = std::round(settings_.dt_print / settings_.dt_max);
@@ -103,9 +117,15 @@ Integrator::Integrator(SecondOrderSystem& system, IntegratorSettings settings)
   print_ticks_ = static_cast<std::int64_t>(multiple) * TimeGrid::ticks_per_step(0);
   starter_ = make_starter(settings_.starter, n);
   pc_ = make_predictor_corrector(settings_.predictor_corrector, n);
+  pc_->bind(state_.predictor);
+  make_context();
+}
+
+void Integrator::make_context() {
   context_ = std::make_unique<StepContext>(
-      system_, history_, TimeGrid{0.0, settings_.dt_max}, settings_.max_subdivisions, weights_,
-      settings_.velocity_convergence, settings_.accel_min_magnitude, statistics_);
+      system_, state_.history, TimeGrid{state_.t0, settings_.dt_max}, settings_.max_subdivisions,
+      weights_, settings_.velocity_convergence, settings_.accel_min_magnitude, state_.statistics,
+      state_.level);
 }
 
 Integrator::~Integrator() = default;
@@ -115,30 +135,31 @@ void Integrator::start(double t0, const VecX& z0, const VecX& zd0) {
   if (z0.size() != n || zd0.size() != n)
     throw std::invalid_argument("initial coordinates and velocities must have " +
                                 std::to_string(n) + " components");
-  statistics_ = IntegratorStatistics{};
-  diagnostics_ = StepDiagnostics{};
-  context_ = std::make_unique<StepContext>(
-      system_, history_, TimeGrid{t0, settings_.dt_max}, settings_.max_subdivisions, weights_,
-      settings_.velocity_convergence, settings_.accel_min_magnitude, statistics_);
-  history_.clear();
-  pending_ = 0;
+  state_.statistics = IntegratorStatistics{};
+  state_.diagnostics = StepDiagnostics{};
+  state_.t0 = t0;
+  state_.level = 0;
+  state_.predictor.resize(n);
+  make_context();
+  state_.history.clear();
+  state_.pending = 0;
   context_->establish(0, z0, zd0, trial_.zdd);
-  started_ = true;
+  state_.started = true;
 }
 
 bool Integrator::at_print_time() const { return current().tick % print_ticks_ == 0; }
 
 void Integrator::step() {
-  if (!started_) throw std::logic_error("Integrator::step() before start()");
-  if (pending_ > 0) {
-    --pending_;
+  if (!state_.started) throw std::logic_error("Integrator::step() before start()");
+  if (state_.pending > 0) {
+    --state_.pending;
     return;
   }
-  diagnostics_ = StepDiagnostics{};
-  if (history_.size() < kPredictorCorrectorPoints) {
-    pending_ = starter_->advance(*context_) - 1;
-    if (history_.size() >= kPredictorCorrectorPoints)
-      pc_->history_changed(history_, context_->dt());
+  state_.diagnostics = StepDiagnostics{};
+  if (state_.history.size() < kPredictorCorrectorPoints) {
+    state_.pending = starter_->advance(*context_) - 1;
+    if (state_.history.size() >= kPredictorCorrectorPoints)
+      pc_->history_changed(state_.history, context_->dt());
     return;
   }
   predictor_corrector_step();
@@ -147,20 +168,20 @@ void Integrator::step() {
 void Integrator::halve() {
   context_->halve_step();
   halving_.apply(*context_);
-  pc_->history_changed(history_, context_->dt());
+  pc_->history_changed(state_.history, context_->dt());
 }
 
 void Integrator::predictor_corrector_step() {
   StepContext& ctx = *context_;
   for (;;) {
     const double dt = ctx.dt();
-    trial_.tick = history_[0].tick + ctx.step_ticks();
+    trial_.tick = state_.history[0].tick + ctx.step_ticks();
     trial_.t = ctx.grid.time(trial_.tick);
-    pc_->predict(history_, dt, trial_.z, trial_.zd);
+    pc_->predict(state_.history, dt, trial_.z, trial_.zd);
     ctx.evaluate(trial_.t, trial_.z, trial_.zd, trial_.zdd, false);
     // LIMIT: after prediction, before correction.
     const LimitResult limits =
-        check_limits(history_, weights_, dt, trial_.zdd, settings_.velocity_change_limit,
+        check_limits(state_.history, weights_, dt, trial_.zdd, settings_.velocity_change_limit,
                      settings_.extrapolation_change_limit);
     if (!limits.passed()) {
       halve();
@@ -168,7 +189,7 @@ void Integrator::predictor_corrector_step() {
     }
     const CorrectionResult r = iterate_corrections(
         ctx, trial_, pc_->max_corrections(),
-        [&](const VecX& zdd, VecX& z, VecX& zd) { pc_->correct(history_, dt, zdd, z, zd); });
+        [&](const VecX& zdd, VecX& z, VecX& zd) { pc_->correct(state_.history, dt, zdd, z, zd); });
     if (!r.converged) {
       halve();
       continue;
@@ -176,18 +197,18 @@ void Integrator::predictor_corrector_step() {
     ctx.establish(trial_.tick, trial_.z, trial_.zd, trial_.zdd);
     pc_->accepted(trial_.z, trial_.zd);
     ctx.count_established(1);
-    diagnostics_.convergence = r.measure;
-    diagnostics_.corrections = r.corrections;
-    diagnostics_.limits = limits;
+    state_.diagnostics.convergence = r.measure;
+    state_.diagnostics.corrections = r.corrections;
+    state_.diagnostics.limits = limits;
     // (4.4.8) when convergence is fifty times better than required and CONTRL allows it.
     if (r.measure <= settings_.velocity_convergence / kDoublingMargin) {
       if (doubling_conditions(ctx, print_ticks_).all()) {
         ctx.double_step();
-        double_interval(history_);
-        pc_->history_changed(history_, ctx.dt());
-        diagnostics_.doubled = true;
+        double_interval(state_.history);
+        pc_->history_changed(state_.history, ctx.dt());
+        state_.diagnostics.doubled = true;
       } else {
-        ++statistics_.doubling_refused;
+        ++state_.statistics.doubling_refused;
       }
     }
     return;

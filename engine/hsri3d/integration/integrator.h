@@ -25,6 +25,7 @@
 
 #include "hsri3d/integration/corrector_iteration.h"
 #include "hsri3d/integration/established_history.h"
+#include "hsri3d/integration/integrator_state.h"
 #include "hsri3d/integration/limits.h"
 #include "hsri3d/integration/method.h"
 #include "hsri3d/integration/second_order_system.h"
@@ -67,19 +68,15 @@ struct IntegratorSettings {
   static IntegratorSettings from_controls(const IntegrationControls& controls, double time_epsilon);
 };
 
-// What the last step did (debug switches 9 and 13).
-struct StepDiagnostics {
-  double convergence = 0.0;  // (4.4.5) measure of the accepted correction
-  int corrections = 0;       // corrections used in the accepted attempt
-  LimitResult limits;        // (4.4.9), (4.4.10) of the accepted attempt
-  bool doubled = false;      // the step was doubled after this point
-};
-
 class Integrator {
  public:
   // Throws std::invalid_argument on inconsistent settings (dt_print not a multiple of dt_max,
   // N_max outside 0..20, wrong number of weights, negative weights, non-positive steps).
+  // The first form keeps its state itself; the second works on `state`, which outlives it: a
+  // state of a started integration (a copy taken between steps) goes on from where it was,
+  // without start(), with the same settings and system as it was made with.
   Integrator(SecondOrderSystem& system, IntegratorSettings settings);
+  Integrator(SecondOrderSystem& system, IntegratorSettings settings, IntegratorState& state);
   ~Integrator();
   Integrator(const Integrator&) = delete;
   Integrator& operator=(const Integrator&) = delete;
@@ -105,9 +102,10 @@ class Integrator {
   double step_size() const { return context_->dt(); }
   int level() const { return context_->level(); }
 
-  const IntegratorStatistics& statistics() const { return statistics_; }
-  const StepDiagnostics& diagnostics() const { return diagnostics_; }
-  const EstablishedHistory& history() const { return history_; }
+  const IntegratorState& state() const { return state_; }
+  const IntegratorStatistics& statistics() const { return state_.statistics; }
+  const StepDiagnostics& diagnostics() const { return state_.diagnostics; }
+  const EstablishedHistory& history() const { return state_.history; }
   const PredictorCorrector& predictor_corrector() const { return *pc_; }
   const Starter& starter() const { return *starter_; }
   const IntegratorSettings& settings() const { return settings_; }
@@ -115,7 +113,10 @@ class Integrator {
   const VecX& weights() const { return weights_; }
 
  private:
-  const EstablishedHistory::Point& current() const { return history_[-pending_]; }
+  const EstablishedHistory::Point& current() const { return state_.history[-state_.pending]; }
+  Integrator(SecondOrderSystem& system, IntegratorSettings settings,
+             std::unique_ptr<IntegratorState> own, IntegratorState* bound);
+  void make_context();
   void predictor_corrector_step();
   void halve();
 
@@ -123,16 +124,13 @@ class Integrator {
   IntegratorSettings settings_;
   VecX weights_;  // normalized
   std::int64_t print_ticks_ = 0;
-  EstablishedHistory history_;
-  IntegratorStatistics statistics_;
-  StepDiagnostics diagnostics_;
+  std::unique_ptr<IntegratorState> own_state_;  // the first constructor's
+  IntegratorState& state_;
   std::unique_ptr<StepContext> context_;
   std::unique_ptr<Starter> starter_;
   std::unique_ptr<PredictorCorrector> pc_;
   BesselHalving halving_;
   Trial trial_;
-  int pending_ = 0;  // established points not yet handed out by step()
-  bool started_ = false;
 };
 
 }  // namespace hsri3d

@@ -8,6 +8,7 @@
 
 #include <memory>
 
+#include "hsri3d/integration/integrator_state.h"
 #include "hsri3d/integration/step_context.h"
 
 namespace hsri3d {
@@ -33,7 +34,14 @@ class Starter {
 // times, then accepted() once the new point is established.
 class PredictorCorrector {
  public:
+  explicit PredictorCorrector(int dimension) { own_memory_.resize(dimension); }
   virtual ~PredictorCorrector() = default;
+  PredictorCorrector(const PredictorCorrector&) = delete;
+  PredictorCorrector& operator=(const PredictorCorrector&) = delete;
+
+  // What the rule carries from step to step lives in the run's state (IntegratorState): the
+  // Integrator binds it here. Unbound, the rule keeps its own (tests of a rule alone).
+  void bind(PredictorMemory& memory) { memory_ = &memory; }
   virtual const char* name() const = 0;
 
   // Corrections allowed before the step is halved: Milne-Hamming one, Adams-Moulton ten.
@@ -56,8 +64,15 @@ class PredictorCorrector {
 
   // Predicted minus corrected coordinates and velocities of the last accepted step (report PCX,
   // PCV, printed by debug switch 9).
-  virtual const VecX& predicted_minus_corrected_z() const = 0;
-  virtual const VecX& predicted_minus_corrected_zd() const = 0;
+  const VecX& predicted_minus_corrected_z() const { return memory_->pcx; }
+  const VecX& predicted_minus_corrected_zd() const { return memory_->pcv; }
+
+ protected:
+  PredictorMemory& memory() { return *memory_; }
+
+ private:
+  PredictorMemory own_memory_;
+  PredictorMemory* memory_ = &own_memory_;
 };
 
 }  // namespace hsri3d

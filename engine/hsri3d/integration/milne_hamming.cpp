@@ -8,12 +8,11 @@ constexpr double kFinal = 9.0 / 121.0;       // Z = c + (9/121)(p - c) = (112 c 
 }  // namespace
 
 MilneHamming::MilneHamming(int dimension)
-    : p_(VecX::Zero(dimension)),
+    : PredictorCorrector(dimension),
+      p_(VecX::Zero(dimension)),
       pd_(VecX::Zero(dimension)),
       c_(VecX::Zero(dimension)),
-      cd_(VecX::Zero(dimension)),
-      pcx_(VecX::Zero(dimension)),
-      pcv_(VecX::Zero(dimension)) {}
+      cd_(VecX::Zero(dimension)) {}
 
 void MilneHamming::modifier_from_history(const EstablishedHistory& h, double dt, VecX& pcx,
                                          VecX& pcv) {
@@ -27,7 +26,7 @@ void MilneHamming::modifier_from_history(const EstablishedHistory& h, double dt,
 }
 
 void MilneHamming::history_changed(const EstablishedHistory& h, double dt) {
-  modifier_from_history(h, dt, pcx_, pcv_);
+  modifier_from_history(h, dt, memory().pcx, memory().pcv);
 }
 
 void MilneHamming::predict(const EstablishedHistory& h, double dt, VecX& z, VecX& zd) {
@@ -37,8 +36,8 @@ void MilneHamming::predict(const EstablishedHistory& h, double dt, VecX& z, VecX
   const double w = 4.0 * dt / 3.0;
   pd_ = h[-3].zd + w * (2.0 * h[0].zdd - h[-1].zdd + 2.0 * h[-2].zdd);
   p_ = h[-3].z + w * (2.0 * h[0].zd - h[-1].zd + 2.0 * h[-2].zd);
-  zd = pd_ - kModifier * pcv_;
-  z = p_ - kModifier * pcx_;
+  zd = pd_ - kModifier * memory().pcv;
+  z = p_ - kModifier * memory().pcx;
 }
 
 void MilneHamming::correct(const EstablishedHistory& h, double dt, const VecX& zdd, VecX& z,
@@ -56,8 +55,8 @@ void MilneHamming::correct(const EstablishedHistory& h, double dt, const VecX& z
 
 void MilneHamming::accepted(const VecX&, const VecX&) {
   // The modifier of the next step: p_0 - c_0 of this one.
-  pcx_ = p_ - c_;
-  pcv_ = pd_ - cd_;
+  memory().pcx = p_ - c_;
+  memory().pcv = pd_ - cd_;
 }
 
 }  // namespace hsri3d

@@ -31,16 +31,13 @@ class MilneHamming final : public PredictorCorrector {
   void predict(const EstablishedHistory& h, double dt, VecX& z, VecX& zd) override;
   void correct(const EstablishedHistory& h, double dt, const VecX& zdd, VecX& z, VecX& zd) override;
   void accepted(const VecX& z, const VecX& zd) override;
-  const VecX& predicted_minus_corrected_z() const override { return pcx_; }
-  const VecX& predicted_minus_corrected_zd() const override { return pcv_; }
 
   // The modifier terms p_0 - c_0 from the history by the formula above.
   static void modifier_from_history(const EstablishedHistory& h, double dt, VecX& pcx, VecX& pcv);
 
  private:
-  VecX p_, pd_;     // Milne predictor p_1, p'_1
-  VecX c_, cd_;     // Milne corrector c_1, c'_1
-  VecX pcx_, pcv_;  // p_0 - c_0, p'_0 - c'_0 (report PCX, PCV)
+  VecX p_, pd_;  // Milne predictor p_1, p'_1
+  VecX c_, cd_;  // Milne corrector c_1, c'_1
 };
 
 }  // namespace hsri3d

@@ -3,8 +3,8 @@
 // second-order equations  zdd = f(t, z, zd)  (2.2.3), solved for zdd by ACCEL.
 
 #include <Eigen/Core>
-#include <stdexcept>
-#include <string>
+
+#include "hsri3d/model/run_error.h"
 
 namespace hsri3d {
 
@@ -22,17 +22,6 @@ class SecondOrderSystem {
   // Throws SimulationError on a fatal condition (e.g. an angle beyond ten radians).
   virtual void accelerations(double t, const VecX& z, const VecX& zd, VecX& zdd,
                              bool establish) = 0;
-};
-
-// A fatal condition of the run (report Table 19), with the simulated time it arose at.
-class SimulationError : public std::runtime_error {
- public:
-  SimulationError(double time, const std::string& message)
-      : std::runtime_error(message), time_(time) {}
-  double time() const { return time_; }
-
- private:
-  double time_;
 };
 
 }  // namespace hsri3d

@@ -50,16 +50,18 @@ struct TimeGrid {
 
 class StepContext {
  public:
+  // history, statistics and level are the run's (IntegratorState).
   StepContext(SecondOrderSystem& system, EstablishedHistory& history, TimeGrid grid,
               int max_subdivisions, const VecX& weights, double velocity_convergence,
-              double accel_min_magnitude, IntegratorStatistics& statistics)
+              double accel_min_magnitude, IntegratorStatistics& statistics, int& level)
       : evaluate(system, accel_min_magnitude, statistics.evaluations),
         history(history),
         grid(grid),
         weights(weights),
         velocity_convergence(velocity_convergence),
         statistics(statistics),
-        max_subdivisions_(max_subdivisions) {}
+        max_subdivisions_(max_subdivisions),
+        level_(level) {}
 
   const Evaluator evaluate;
   EstablishedHistory& history;
@@ -88,7 +90,7 @@ class StepContext {
 
  private:
   int max_subdivisions_;
-  int level_ = 0;
+  int& level_;
 };
 
 }  // namespace hsri3d

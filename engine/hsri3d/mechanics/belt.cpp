@@ -26,7 +26,7 @@ void add_belt_forces(const Model& m, const ForceContext& ctx,
                      std::vector<int>& negative_set_warnings) {
   next = last;
   negative_set_warnings.clear();
-  DebugOutput* dbg = ctx.debug;
+  DebugSink* dbg = ctx.debug;
   Vec12 QB = Vec12::Zero();
   for (int n = 0; n < kBeltSegments; ++n) {
     const BeltSegment& b = m.belts[n];

@@ -109,7 +109,7 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
   out.interactions.clear();
   out.ellipsoid_force.fill(0.0);
   out.negative_set_warnings.clear();
-  DebugOutput* dbg = ctx.debug;
+  DebugSink* dbg = ctx.debug;
   Vec12 QS = Vec12::Zero();
 
   for (int k = 0; dbg && k < kMaxContacts; ++k) {

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "hsri3d/mechanics/body.h"
+#include "hsri3d/mechanics/debug_sink.h"
 #include "hsri3d/mechanics/load_deflection.h"
+#include "hsri3d/mechanics/outcomes.h"
 #include "hsri3d/mechanics/vehicle.h"
-#include "hsri3d/simulation/debug_output.h"
-#include "hsri3d/simulation/time_history.h"
 
 namespace hsri3d {
 
@@ -21,7 +21,7 @@ struct ForceContext {
   const BodyKinematics& body;
   const VehicleState& vehicle;
   bool literal_negative_force_rule = false;
-  DebugOutput* debug = nullptr;  // may be null
+  DebugSink* debug = nullptr;  // may be null
 };
 
 // ---------------------------------------------------------------------------------------------

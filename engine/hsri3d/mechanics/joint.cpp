@@ -46,7 +46,7 @@ double stop_moment(double k, double damping, double excess, double excess_rate) 
 void add_joint_forces(const Model& m, const ForceContext& ctx,
                       const std::array<Vec3, 2>& initial_angles, Vec12& Q,
                       std::array<JointState, 2>& out) {
-  DebugOutput* dbg = ctx.debug;
+  DebugSink* dbg = ctx.debug;
   Vec12 QJ = Vec12::Zero();
   const Segment seg[2] = {Segment::Head, Segment::Legs};
   for (int j = 0; j < 2; ++j) {

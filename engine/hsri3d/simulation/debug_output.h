@@ -3,7 +3,7 @@
 // P-card control words (two bits per switch from the left; a word takes effect at the first
 // step beyond its effective time), printed to the debug stream (logical unit 6) in the formats
 // of Table 17: each line starts with the switch number, then an index label where Table 17 has
-// one. Header-only: every part of the engine may print to it.
+// one. The mechanics print to it through DebugSink (mechanics/debug_sink.h).
 
 #include <fmt/format.h>
 
@@ -13,11 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "hsri3d/mechanics/debug_sink.h"
 #include "hsri3d/model/model.h"
 
 namespace hsri3d {
 
-class DebugOutput {
+class DebugOutput final : public DebugSink {
  public:
   DebugOutput() = default;
   DebugOutput(std::ostream* out, std::vector<DebugWord> words)
@@ -36,11 +37,11 @@ class DebugOutput {
 
   // Level of switch s (1..16) now.
   int level(int s) const { return s >= 1 && s <= 16 ? levels_[s - 1] : 0; }
-  bool on(int s, int lvl) const { return out_ != nullptr && level(s) >= lvl; }
+  bool on(int s, int lvl) const override { return out_ != nullptr && level(s) >= lvl; }
 
   // One line of Table 17: the switch number, an optional integer label (index such as a belt or
   // contact number; pass -1 for none) and the values in E-format.
-  void line(int s, int label, const double* values, int n) {
+  void line(int s, int label, const double* values, int n) override {
     if (out_ == nullptr) return;
     std::string l = fmt::format("{:3d}", s);
     if (label >= 0) l += fmt::format("{:5d}", label);
@@ -50,9 +51,7 @@ class DebugOutput {
     }
     *out_ << l << '\n';
   }
-  void line(int s, int label, std::initializer_list<double> values) {
-    line(s, label, values.begin(), static_cast<int>(values.size()));
-  }
+  using DebugSink::line;
   void text(const std::string& s) {
     if (out_ != nullptr) *out_ << s << '\n';
   }

@@ -2,69 +2,22 @@
 // Numbers that cannot become NaN or infinite unnoticed (docs/reliability.md). Every established
 // step is checked here before it is recorded: the generalized coordinates, velocities and
 // accelerations, and every quantity the step's StepSample and PrintPoint carry into the outputs.
-// The first one that is not finite stops the run with a fatal error in the style of Table 19,
-//
-//   AT TIME = [time XX.XXXX] FATAL ERROR, STATE NOT FINITE: [quantity]
-//
-// at the step where it happened; the run keeps what it established before (simulate.h), so no
-// output file is ever given a NaN or an infinity. Table 19 has no such message (the 1971 program
-// printed whatever the line printer made of the bits); the name is hsri3d's.
-//
-// The right-hand side (ACCEL) checks its own result with require_finite_accelerations(), so that
-// a trial evaluation that overflows names the force element at fault.
-//
-// Header-only: used by mechanics/ (ACCEL) and simulation/ (the run) alike.
+// The first one that is not finite stops the run with the fatal error STATE NOT FINITE
+// (model/run_error.h) at the step where it happened; the run keeps what it established before
+// (run.h), so no output file is ever given a NaN or an infinity. The right-hand side checks its
+// own result (require_finite_accelerations, model/run_error.h), so that a trial evaluation that
+// overflows names the force element at fault.
 
 #include <fmt/format.h>
 
 #include <cmath>
-#include <string>
-#include <string_view>
 
-#include "hsri3d/integration/second_order_system.h"
+#include "hsri3d/model/run_error.h"
 #include "hsri3d/simulation/time_history.h"
 
 namespace hsri3d {
 
-inline constexpr const char* kNonFiniteStateMessage = "FATAL ERROR, STATE NOT FINITE";
-
-// The named fatal error of a state that is no longer finite.
-class NonFiniteStateError : public SimulationError {
- public:
-  NonFiniteStateError(double t, const std::string& quantity)
-      : SimulationError(
-            t, fmt::format("AT TIME = {:8.4f} {}: {}", t, kNonFiniteStateMessage, quantity)),
-        quantity_(quantity) {}
-  const std::string& quantity() const { return quantity_; }
-
- private:
-  std::string quantity_;
-};
-
 namespace finite_check {
-
-// Collects the name of the first quantity that is not finite. A name is made of two pieces and
-// an index ("HEAD" " ACCELERATION" (2)), put together only when something is found, so that the
-// check of a finite step costs no allocation.
-class Finder {
- public:
-  bool found() const { return !first_.empty(); }
-  const std::string& first() const { return first_; }
-
-  void value(double v, std::string_view a, std::string_view b = {}, int index = 0) {
-    if (found() || std::isfinite(v)) return;
-    first_ = std::string(a) + std::string(b);
-    if (index > 0) first_ += fmt::format("({})", index);
-  }
-  // A vector (Eigen) or an array, its elements numbered from 1.
-  template <typename V>
-  void vector(const V& v, std::string_view a, std::string_view b = {}) {
-    for (int i = 0; i < static_cast<int>(v.size()) && !found(); ++i) value(v[i], a, b, i + 1);
-  }
-
- private:
-  std::string first_;
-};
 
 inline void add(Finder& f, const StepSample& s) {
   f.value(s.time, "STEP TIME");
@@ -149,21 +102,6 @@ void require_finite_step(double t, const V& z, const V& zd, const V& zdd, const 
   f.vector(zdd, "GENERALIZED ACCELERATION");
   finite_check::add(f, sample);
   if (point) finite_check::add(f, *point);
-  if (f.found()) throw NonFiniteStateError(t, f.first());
-}
-
-// The right-hand side's result (ACCEL, 2.2.3): the accelerations and the generalized forces they
-// came from, each force element's share named (gravity, velocity terms, contacts, belts, joints).
-template <typename V>
-void require_finite_accelerations(double t, const V& zdd, const V& QG, const V& QT, const V& QC,
-                                  const V& QB, const V& QJ) {
-  finite_check::Finder f;
-  f.vector(QG, "GRAVITY FORCE");
-  f.vector(QT, "VELOCITY-PRODUCT FORCE");
-  f.vector(QC, "CONTACT FORCE");
-  f.vector(QB, "BELT FORCE");
-  f.vector(QJ, "JOINT FORCE");
-  f.vector(zdd, "GENERALIZED ACCELERATION");
   if (f.found()) throw NonFiniteStateError(t, f.first());
 }
 

@@ -1,0 +1,167 @@
+#include "hsri3d/mechanics/occupant.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "hsri3d/model/run_error.h"
+
+namespace hsri3d {
+
+ThreeSegmentOccupant::ThreeSegmentOccupant(const Model& model, bool literal_negative_force_rule)
+    : model_(model),
+      geometry_(BodyGeometry::from(model)),
+      vehicle_(model),
+      literal_negative_force_rule_(literal_negative_force_rule),
+      pairs_(ContactPairs::of(model)) {
+  // Quantities fixed at t = 0: belt lengths l(0) (2.6.1) and joint angles (2.7.13).
+  const BodyKinematics body(geometry_, initial_z(), initial_zd());
+  const VehicleState v0 = vehicle_.at(0.0);
+  for (int n = 0; n < kBeltSegments; ++n)
+    if (model_.belts[n].used) belt_initial_length_[n] = belt_length(model_.belts[n], body, v0);
+  joint_initial_angles_[0] = relative_angles(body, Segment::Head).angles;
+  joint_initial_angles_[1] = relative_angles(body, Segment::Legs).angles;
+}
+
+ForceMemory ThreeSegmentOccupant::initial_memory() const {
+  ForceMemory m;
+  m.interactions.resize(pairs_.size());
+  return m;
+}
+
+void ThreeSegmentOccupant::reserve(Evaluation& ev) const {
+  ev.contacts.interactions.reserve(pairs_.size());
+  ev.contacts.negative_set_warnings.reserve(pairs_.size());
+  ev.belt_warnings.reserve(kBeltSegments);
+}
+
+Vec12 ThreeSegmentOccupant::initial_z() const {
+  Vec12 z;
+  z.head<3>() = model_.initial.torso_position;
+  for (int s = 0; s < kSegments; ++s) z.segment<3>(3 + 3 * s) = model_.initial.angles[s];
+  return z;
+}
+
+Vec12 ThreeSegmentOccupant::initial_zd() const {
+  Vec12 zd;
+  zd.head<3>() = model_.initial.torso_velocity;
+  for (int s = 0; s < kSegments; ++s) zd.segment<3>(3 + 3 * s) = model_.initial.rates[s];
+  return zd;
+}
+
+const VehicleState& ThreeSegmentOccupant::vehicle_at(double t, OccupantWorkspace& ws) const {
+  if (!(t == ws.placed_time)) {
+    ws.placed_vehicle = vehicle_.at(t);
+    place_surfaces(model_, ws.placed_vehicle, t, ws.placed);
+    ws.placed_time = t;
+  }
+  return ws.placed_vehicle;
+}
+
+void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
+                                    const ForceMemory& last, ForceMemory& next, Evaluation& ev,
+                                    OccupantWorkspace& ws, DebugSink* debug) const {
+  // Run-away and singular angles (Table 19): stop with the report's message.
+  for (int k = 3; k < kDof; ++k) {
+    if (!std::isfinite(z[k]) || std::abs(z[k]) > 10.0)
+      throw SimulationError(t, fmt::format("AT TIME = {:8.4f} FATAL ERROR, ANGLE FOR INDEX {:3d} "
+                                           "EXCEEDS TEN RADIANS",
+                                           t, k + 1));
+  }
+  for (int s = 0; s < kSegments; ++s) {
+    // The yaw-pitch-roll coordinates are singular at pitch +-90 degrees: the mass matrix loses
+    // rank there. Report it instead of producing NaN.
+    if (std::abs(std::cos(z[4 + 3 * s])) < 1e-6)
+      throw SimulationError(
+          t, fmt::format("AT TIME = {:8.4f} FATAL ERROR, EULER ANGLE SINGULARITY: {} PITCH AT "
+                         "{:.4f} DEGREES (YAW AND ROLL AXES COINCIDE)",
+                         t, segment_name(static_cast<Segment>(s)), z[4 + 3 * s] / kDegree));
+  }
+  ev.t = t;
+  ev.z = z;
+  ev.zd = zd;
+  // Stage 1: vehicle (CARTIN).
+  ev.vehicle = vehicle_at(t, ws);
+  if (debug && debug->on(8, 1)) {
+    const auto& v = ev.vehicle;
+    for (int i = 0; i < 6; ++i)
+      debug->line(8, i + 1, {v.sigma[i], v.sigma_dot[i], v.sigma_ddot[i]});
+  }
+  // Stage 2: body kinematics, mass matrix, velocity-product and gravity terms.
+  const BodyKinematics body(geometry_, z, zd);
+  Mat12 M;
+  mass_matrix_and_velocity_terms(body, M, ev.QT);
+  ev.QG = gravity_force(body, model_.switches.gravity);
+  if (debug && debug->on(11, 3)) {
+    // the trigonometric combinations (2.3.12) are the elements of the four rotation matrices
+    for (int sgm = 0; sgm < kSegments; ++sgm)
+      debug->line(11, sgm + 1, body.frame(static_cast<Segment>(sgm)).euler.A.data(), 9);
+    debug->line(11, 4, ev.vehicle.frame.A.data(), 9);
+  }
+  if (debug && debug->on(12, 3)) {
+    // building blocks of Q_T: c.g. velocity-product acceleration, Edot zd, alpha x I alpha
+    for (int sgm = 0; sgm < kSegments; ++sgm) {
+      const Segment sg = static_cast<Segment>(sgm);
+      const SegmentFrame& f = body.frame(sg);
+      const Vec3 b = body.cg(sg).bias_acceleration;
+      const Vec3 gyro = f.alpha.cross(geometry_.inertia[sgm].cwiseProduct(f.alpha));
+      debug->line(12, sgm + 1,
+                  {b.x(), b.y(), b.z(), f.alpha_bias.x(), f.alpha_bias.y(), f.alpha_bias.z(),
+                   gyro.x(), gyro.y(), gyro.z()});
+    }
+  }
+  if (debug && debug->on(15, 1)) {
+    // XCN, VCN: c.g. positions and velocities of torso, head and legs
+    double x[18];
+    for (int sgm = 0; sgm < kSegments; ++sgm) {
+      const PointKinematics& c = body.cg(static_cast<Segment>(sgm));
+      for (int i = 0; i < 3; ++i) {
+        x[3 * sgm + i] = c.position[i];
+        x[9 + 3 * sgm + i] = c.velocity[i];
+      }
+    }
+    debug->line(15, -1, x, 18);
+  }
+  if (debug && debug->on(15, 2)) {
+    // CE, CH, CD: the c.g. Jacobians (lever arms of the body points)
+    for (int sgm = 0; sgm < kSegments; ++sgm)
+      for (int r = 0; r < 3; ++r) {
+        const Eigen::Matrix<double, 1, kDof> row =
+            body.cg(static_cast<Segment>(sgm)).jacobian.row(r);
+        debug->line(15, 10 * (sgm + 1) + r + 1, row.data(), kDof);
+      }
+  }
+  // Stage 3: force elements, each adding to its own share of Q.
+  const ForceContext ctx{t, body, ev.vehicle, literal_negative_force_rule_, debug};
+  ev.QC.setZero();
+  ev.QB.setZero();
+  ev.QJ.setZero();
+  add_contact_forces(model_, pairs_, ws.placed, ctx, last.interactions, next.interactions, ev.QC,
+                     ev.contacts);
+  add_belt_forces(model_, ctx, belt_initial_length_, last.belts, next.belts, ev.QB, ev.belts,
+                  ev.belt_warnings);
+  add_joint_forces(model_, ctx, joint_initial_angles_, ev.QJ, ev.joints);
+  // Stage 4: m zdd = Q (2.2.2), m symmetric positive definite away from the singularity.
+  const Vec12 Q = ev.QG + ev.QT + ev.QC + ev.QB + ev.QJ;
+  Eigen::LLT<Mat12> llt(M);
+  if (llt.info() != Eigen::Success)
+    throw SimulationError(t, fmt::format("AT TIME = {:8.4f} FATAL ERROR, MASS MATRIX NOT POSITIVE "
+                                         "DEFINITE (CHECK MASSES AND MOMENTS OF INERTIA)",
+                                         t));
+  ev.zdd = llt.solve(Q);
+  require_finite_accelerations(t, ev.zdd, ev.QG, ev.QT, ev.QC, ev.QB, ev.QJ);
+  if (debug && debug->on(12, 1)) {
+    debug->line(12, -1, ev.QG.data(), kDof);
+    debug->line(12, -1, ev.QT.data(), kDof);
+  }
+  if (debug && debug->on(11, 1)) {
+    for (int k = 0; k < kDof; ++k) debug->line(11, k + 1, {z[k], zd[k], Q[k], ev.zdd[k]});
+  }
+  if (debug && debug->on(11, 2)) {
+    for (int r = 0; r < kDof; ++r) debug->line(11, r + 1, M.row(r).data(), kDof);
+  }
+}
+
+}  // namespace hsri3d

@@ -1,0 +1,62 @@
+#include "hsri3d/simulation/occupant_system.h"
+
+#include <cmath>
+#include <utility>
+
+#include "hsri3d/simulation/recording.h"
+
+namespace hsri3d {
+
+State State::initial(const ThreeSegmentOccupant& occupant) {
+  State s;
+  s.occupant.memory = occupant.initial_memory();
+  s.occupant.memory_before = s.occupant.memory;
+  occupant.reserve(s.occupant.established);
+  return s;
+}
+
+OccupantSystem::OccupantSystem(const ThreeSegmentOccupant& occupant, OccupantState& state,
+                               DebugSink* debug)
+    : occupant_(occupant), state_(state), debug_(debug), trial_next_(occupant.initial_memory()) {
+  occupant_.reserve(trial_);
+  occupant_.reserve(state_.established);
+}
+
+void OccupantSystem::accelerations(double t, const VecX& z, const VecX& zd, VecX& zdd,
+                                   bool establish) {
+  OccupantState& s = state_;
+  if (establish && s.any_established && std::abs(t - s.last_establish_time) <= 1e-12) {
+    // Re-establishing the same time (a starter's improvement pass): start again from the
+    // memory that point started from.
+    s.memory = s.memory_before;
+  }
+  occupant_.evaluate(t, z, zd, s.memory, trial_next_, trial_, workspace_, debug_);
+  zdd = trial_.zdd;
+  if (!establish) return;
+  // Commit by swapping: memory_before takes the memory this point started from, memory the
+  // trial's; trial_next_ is written whole by the next evaluation.
+  std::swap(s.memory_before, s.memory);
+  std::swap(s.memory, trial_next_);
+  s.last_establish_time = t;
+  s.any_established = true;
+  s.established = trial_;
+  if (debug_ && (debug_->on(16, 1) || debug_->on(16, 3))) {
+    // SPX/SPY at the established point: head A-P (XHPP); chest A-P, chest S-I, head lateral
+    const Evaluation& ev = s.established;
+    if (debug_->on(16, 1)) {
+      const StepSample a = step_sample(occupant_, ev);
+      debug_->line(16, -1, {t, a.head_acceleration_b.x()});
+      debug_->line(
+          16, -1,
+          {t, a.chest_acceleration_b.x(), a.chest_acceleration_b.z(), a.head_acceleration_b.y()});
+    }
+    if (debug_->on(16, 3)) {
+      debug_->line(16, -1, ev.z.data(), kDof);
+      debug_->line(16, -1, ev.zd.data(), kDof);
+      debug_->line(16, -1, ev.zdd.data(), kDof);
+    }
+  }
+  if (on_establish_) on_establish_(s.established);
+}
+
+}  // namespace hsri3d

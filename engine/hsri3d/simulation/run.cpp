@@ -1,0 +1,130 @@
+#include "hsri3d/simulation/run.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <optional>
+#include <utility>
+
+#include "hsri3d/integration/integrator.h"
+#include "hsri3d/simulation/finite_check.h"
+#include "hsri3d/simulation/main_debug.h"
+#include "hsri3d/simulation/occupant_system.h"
+#include "hsri3d/simulation/recording.h"
+
+namespace hsri3d {
+
+Run::Run(const Model& model, RunOptions options)
+    : Run(std::make_shared<const Model>(model), std::move(options)) {}
+
+Run::Run(std::shared_ptr<const Model> model, RunOptions options)
+    : model_(std::move(model)),
+      occupant_(std::make_shared<const ThreeSegmentOccupant>(*model_,
+                                                             options.literal_negative_force_rule)),
+      options_(std::move(options)),
+      state_(State::initial(*occupant_)) {
+  result_.model = *model_;
+  with_engine([&](Integrator& integrator, const ThreeSegmentOccupant& occupant) {
+    if (options_.debug) options_.debug->set_time(0.0);
+    integrator.start(0.0, occupant.initial_z(), occupant.initial_zd());
+  });
+}
+
+// Binds the occupant and an integrator to the State, runs `body` with them, and ends the run on
+// a fatal error (keeping what was established before it).
+template <typename Body>
+void Run::with_engine(Body&& body) {
+  const Model& m = *model_;
+  OccupantSystem system(*occupant_, state_.occupant, options_.debug);
+  system.set_on_establish([&](const Evaluation& ev) { record(*occupant_, ev); });
+  Integrator integrator(system,
+                        IntegratorSettings::from_controls(m.controls, m.effective_time_epsilon()),
+                        state_.integration);
+  try {
+    body(integrator, *occupant_);
+  } catch (const SimulationError& e) {
+    result_.messages.push_back({RunMessage::Kind::Fatal, e.time(), e.what()});
+    result_.stop_reason = e.what();
+    ended_ = true;
+  }
+  result_.statistics = state_.integration.statistics;
+}
+
+// STASH: every established point gives a StepSample; those on a multiple of the print step give
+// a PrintPoint. A point established again (a starter's improvement) replaces its first recording.
+void Run::record(const ThreeSegmentOccupant& occupant, const Evaluation& ev) {
+  const Model& m = *model_;
+  const double dt_print = m.controls.dt_print;
+  const double eps = m.effective_time_epsilon();
+  StepSample sample = step_sample(occupant, ev);
+  const double k = std::round(ev.t / dt_print);
+  std::optional<PrintPoint> point;
+  if (std::abs(ev.t - k * dt_print) <= eps && ev.t <= m.switches.t_max + eps) {
+    point = print_point(occupant, ev);
+    point->time = k * dt_print;
+  }
+  // Nothing that is not finite is recorded: the run stops here, keeping the steps before.
+  require_finite_step(ev.t, ev.z, ev.zd, ev.zdd, sample, point ? &*point : nullptr);
+  result_.stop_time = ev.t;
+  if (options_.record_steps) {
+    if (!result_.steps.empty() && std::abs(result_.steps.back().time - ev.t) <= eps)
+      result_.steps.back() = std::move(sample);
+    else
+      result_.steps.push_back(std::move(sample));
+  }
+  if (point) {
+    PrintPoint& p = *point;
+    if (!result_.points.empty() && std::abs(result_.points.back().time - p.time) <= eps) {
+      result_.points.back() = std::move(p);
+    } else {
+      if (options_.on_print_point) options_.on_print_point(p);
+      result_.points.push_back(std::move(p));
+    }
+  }
+  take_new_warnings(ev, state_.occupant, result_.messages);
+}
+
+bool Run::advance(double until) {
+  if (ended_) return false;
+  const Model& m = *model_;
+  const double eps = m.effective_time_epsilon();
+  const double t_max = m.switches.t_max;
+  const double stop = std::min(until, t_max);
+  const std::clock_t cpu_start = std::clock();
+  const double cpu_before = cpu_ms_;
+  const double cpu_limit_ms = m.controls.execution_time_limit_min * 60000.0;
+  auto cpu_now = [&] {
+    return cpu_before + 1000.0 * double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  };
+  with_engine([&](Integrator& integrator, const ThreeSegmentOccupant&) {
+    while (integrator.time() < stop - eps) {
+      // A debug control word takes effect at the first step beyond its time (4.3).
+      if (options_.debug) options_.debug->set_time(integrator.time() + eps);
+      integrator.step();
+      if (options_.debug) print_main_debug(*options_.debug, integrator, result_.steps, cpu_now());
+      if (cpu_limit_ms > 0.0 && cpu_now() > cpu_limit_ms) {
+        const std::string msg =
+            fmt::format("AT TIME = {:8.4f} RUN TIME LIMIT EXCEED {:6.0f} {:6.0f}",
+                        integrator.time(), cpu_now(), cpu_limit_ms);
+        result_.messages.push_back({RunMessage::Kind::Fatal, integrator.time(), msg});
+        result_.stop_reason = msg;
+        ended_ = true;
+        return;
+      }
+    }
+    if (integrator.time() >= t_max - eps) {
+      ended_ = true;
+      result_.completed = true;
+    }
+  });
+  cpu_ms_ = cpu_now();
+  return !ended_;
+}
+
+bool Run::finish() { return advance(model_->switches.t_max); }
+
+RunResult Run::take_result() && { return std::move(result_); }
+
+}  // namespace hsri3d
