@@ -31,9 +31,9 @@ BodyKinematics::BodyKinematics(const BodyGeometry& g, const Vec12& z, const Vec1
     f.alpha_bias = euler_rate_bias(f.euler, rates);
     f.omega_bias = f.euler.A.transpose() * f.alpha_bias;
   }
-  cg_[0] = point(Segment::Torso, Vec3::Zero());
-  cg_[1] = point(Segment::Head, Vec3::Zero());
-  cg_[2] = point(Segment::Legs, Vec3::Zero());
+  cg_[0] = chain_point(Segment::Torso);
+  cg_[1] = chain_point(Segment::Head);
+  cg_[2] = chain_point(Segment::Legs);
 }
 
 void BodyKinematics::add_term(PointKinematics& p, Segment k, const Vec3& w_b) const {
@@ -48,6 +48,26 @@ void BodyKinematics::add_term(PointKinematics& p, Segment k, const Vec3& w_b) co
 }
 
 PointKinematics BodyKinematics::point(Segment s, const Vec3& r_b) const {
+  // The c.g.'s terms are added in the same order as chain_point() adds them, so the result is
+  // the same as building the chain again with r_b at its end.
+  PointKinematics p = cg_[static_cast<int>(s)];
+  if (!r_b.isZero(0.0)) {
+    add_term(p, s, r_b);
+    p.velocity = p.jacobian * zd_;
+  }
+  return p;
+}
+
+void BodyKinematics::add_generalized_force(Segment s, const Vec3& r_b, const Vec3& F,
+                                           Vec12& Q) const {
+  const int i = static_cast<int>(s);
+  Q.noalias() += cg_[i].jacobian.transpose() * F;
+  const SegmentFrame& f = frames_[i];
+  const int c = angle_index(s);
+  for (int j = 0; j < 3; ++j) Q[c + j] += (f.euler.dA[j].transpose() * r_b).dot(F);
+}
+
+PointKinematics BodyKinematics::chain_point(Segment s) const {
   PointKinematics p;
   p.position = z_.head<3>();
   p.jacobian.block<3, 3>(0, 0).setIdentity();
@@ -64,7 +84,6 @@ PointKinematics BodyKinematics::point(Segment s, const Vec3& r_b) const {
       add_term(p, Segment::Legs, Vec3(g_.rho4, 0, 0));
       break;
   }
-  if (!r_b.isZero(0.0)) add_term(p, s, r_b);
   p.velocity = p.jacobian * zd_;
   return p;
 }

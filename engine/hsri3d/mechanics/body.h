@@ -72,8 +72,22 @@ class BodyKinematics {
 
   const SegmentFrame& frame(Segment s) const { return frames_[static_cast<int>(s)]; }
   const PointKinematics& cg(Segment s) const { return cg_[static_cast<int>(s)]; }
-  // A point with segment components r_b relative to the segment's c.g.
+  // A point with segment components r_b relative to the segment's c.g.: the c.g.'s kinematics
+  // (the chain of (2.3.9), found once per evaluation) plus the term of r_b.
   PointKinematics point(Segment s, const Vec3& r_b) const;
+  // Its position and velocity alone, without the Jacobian: p = R_s + A_s^T r_b and
+  // p_dot = R_s_dot + omega_s x (A_s^T r_b), the same motion as point() (to rounding).
+  struct Motion {
+    Vec3 position, velocity;
+  };
+  Motion motion(Segment s, const Vec3& r_b) const {
+    const int i = static_cast<int>(s);
+    const Vec3 r = frames_[i].euler.A.transpose() * r_b;
+    return {cg_[i].position + r, cg_[i].velocity + frames_[i].omega.cross(r)};
+  }
+  // Adds J^T F to Q, J the Jacobian of the point r_b of segment s: the generalized force of an
+  // inertial force F applied there (2.4.9), without forming J.
+  void add_generalized_force(Segment s, const Vec3& r_b, const Vec3& F, Vec12& Q) const;
   // Its position alone (the same value as point(s, r_b).position, without the Jacobian).
   Vec3 position(Segment s, const Vec3& r_b) const {
     Vec3 p = cg_[static_cast<int>(s)].position;
@@ -94,6 +108,7 @@ class BodyKinematics {
 
  private:
   void add_term(PointKinematics& p, Segment k, const Vec3& w_b) const;
+  PointKinematics chain_point(Segment s) const;
 
   const BodyGeometry& g_;
   Vec12 z_, zd_;

@@ -187,8 +187,9 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
       nm.from_behind = mem.touching ? mem.from_behind : (delta > c.penetration_limit);
       nm.touching = true;
 
+      // Position and velocity of the material point; its Jacobian only where a force acts.
       const Vec3 r0_b = el.center_b - D2.cwiseProduct(nb) / h;
-      const PointKinematics p = ctx.body.point(el.segment, r0_b);
+      const BodyKinematics::Motion p = ctx.body.motion(el.segment, r0_b);
 
       // Surface coordinates (X, Y) of the point's projection, oblique axes along the edges.
       const Vec3 d = p.position - s.corners[0];
@@ -224,13 +225,14 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
         // The effectiveness factor multiplies the whole force, spring and damping.
         force = effectiveness * r.force;
         // Lever arms (2.5.10)-(2.5.22): d delta / dz = -n . d x0 / dz at the material point.
-        QS.noalias() += force * (p.jacobian.transpose() * s.normal);
+        if (force != 0.0) ctx.body.add_generalized_force(el.segment, r0_b, force * s.normal, QS);
         if (dbg && dbg->on(7, 3)) {
           // XZ YZ ZZ ETA: the point of maximum impingement and the deflection; DD: lever arms;
           // QS: the generalized force built up so far
           dbg->line(7, 100 * (e + 1) + k + 1,
                     {p.position.x(), p.position.y(), p.position.z(), delta});
-          const Vec12 dd = -(p.jacobian.transpose() * s.normal);
+          Vec12 dd = Vec12::Zero();
+          ctx.body.add_generalized_force(el.segment, r0_b, -s.normal, dd);
           dbg->line(7, 100 * (e + 1) + k + 1, dd.data(), kDof);
           dbg->line(7, 100 * (e + 1) + k + 1, QS.data(), kDof);
         }

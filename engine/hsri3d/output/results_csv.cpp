@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -25,25 +26,6 @@ std::uint64_t fnv1a(const std::string& s) {
     h *= 1099511628211ull;
   }
   return h;
-}
-
-// The header row and the data rows, exactly as the CSV holds them.
-std::string csv_body(const ResultsFile& t) {
-  std::string out = "time [s]";
-  for (const auto& c : t.channels) {
-    out += ',';
-    out += c.column();
-  }
-  out += '\n';
-  for (size_t i = 0; i < t.times.size(); ++i) {
-    out += format_value(t.times[i]);
-    for (double v : t.rows[i]) {
-      out += ',';
-      out += format_value(v);
-    }
-    out += '\n';
-  }
-  return out;
 }
 
 }  // namespace
@@ -137,17 +119,66 @@ const ResultsEllipsoid* ResultsFile::ellipsoid(int number) const {
   return nullptr;
 }
 
-std::string format_value(double v) { return fmt::format("{:.10g}", v); }
+namespace {
+
+// printf's %.10g (what fmt's {:.10g} writes) for a finite value, by std::to_chars.
+std::string_view to_chars_10g(double v, char (&buf)[32]) {
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+  return {buf, static_cast<size_t>(r.ptr - buf)};
+}
+
+}  // namespace
+
+void append_value(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out += fmt::format("{:.10g}", v);
+    return;
+  }
+  char buf[32];
+  out += to_chars_10g(v, buf);
+}
+
+std::string format_value(double v) {
+  std::string s;
+  append_value(s, v);
+  return s;
+}
 
 double round_value(double v) {
+  if (!std::isfinite(v)) return v;
+  char buf[32];
+  const std::string_view s = to_chars_10g(v, buf);
   double r = 0.0;
-  parse_double(format_value(v), r);
+  // Beyond the range of a double once rounded up (near DBL_MAX): what strtod reads, infinity.
+  if (std::from_chars(s.data(), s.data() + s.size(), r).ec != std::errc{})
+    r = std::strtod(std::string(s).c_str(), nullptr);
   return r;
 }
 
-std::string results_fingerprint(const ResultsFile& table) {
-  return fmt::format("{:016x}", fnv1a(csv_body(table)));
+std::string csv_rows(const ResultsFile& t) {
+  std::string out = "time [s]";
+  for (const auto& c : t.channels) {
+    out += ',';
+    out += c.column();
+  }
+  out += '\n';
+  out.reserve(out.size() + t.times.size() * (t.channels.size() + 1) * 12);
+  for (size_t i = 0; i < t.times.size(); ++i) {
+    append_value(out, t.times[i]);
+    for (double v : t.rows[i]) {
+      out += ',';
+      append_value(out, v);
+    }
+    out += '\n';
+  }
+  return out;
 }
+
+std::string results_fingerprint(const ResultsFile& table) {
+  return csv_fingerprint(csv_rows(table));
+}
+
+std::string csv_fingerprint(const std::string& body) { return fmt::format("{:016x}", fnv1a(body)); }
 
 ResultsFile tabulate(const RunResult& run) {
   ResultsFile t;
@@ -212,6 +243,12 @@ void write_file_atomically(const std::string& path, const std::string& text) {
 }
 
 void write_results_csv(const std::string& path, const ResultsFile& t) {
+  const std::string body = csv_rows(t);
+  write_results_csv(path, t, body, csv_fingerprint(body));
+}
+
+void write_results_csv(const std::string& path, const ResultsFile& t, const std::string& body,
+                       const std::string& fingerprint) {
   nlohmann::json head;
   head["format_version"] = kResultsFormatVersion;
   head["hsri3d_version"] = t.hsri3d_version;
@@ -220,8 +257,8 @@ void write_results_csv(const std::string& path, const ResultsFile& t) {
   head["units"] = "inches, degrees, pounds, seconds; linear accelerations in g (386.4 in/s^2)";
   head["rows"] = t.times.size();
   head["columns"] = t.channels.size() + 1;
-  head["fingerprint"] = results_fingerprint(t);
-  write_file_atomically(path, kCsvMagic + head.dump() + "\n" + csv_body(t));
+  head["fingerprint"] = fingerprint;
+  write_file_atomically(path, kCsvMagic + head.dump() + "\n" + body);
 }
 
 void write_results_csv(const std::string& path, const RunResult& run) {

@@ -87,6 +87,12 @@ ResultsFile tabulate(const RunResult& run);
 // Writes the CSV (atomically: a temporary file beside `path`, then a rename).
 void write_results_csv(const std::string& path, const RunResult& run);
 void write_results_csv(const std::string& path, const ResultsFile& table);
+// The same with the data rows already made (csv_rows) and their fingerprint, so that writing
+// the CSV and its JSON summary formats the rows once.
+void write_results_csv(const std::string& path, const ResultsFile& table, const std::string& rows,
+                       const std::string& fingerprint);
+// The header row and the data rows exactly as the CSV holds them.
+std::string csv_rows(const ResultsFile& table);
 
 // Reads a CSV written by write_results_csv (the time histories only; see read_results in
 // results_json.h for the pair with its JSON summary). Throws ResultsError.
@@ -95,9 +101,11 @@ ResultsFile read_results_csv(const std::string& path);
 // The fingerprint both files of a pair carry: FNV-1a (64 bits, hex) of the CSV's header and data
 // rows as written. A CSV whose rows do not match it was edited or cut short.
 std::string results_fingerprint(const ResultsFile& table);
+std::string csv_fingerprint(const std::string& rows);  // of csv_rows()
 
 // Values as the files write them: 10 significant digits, "nan"/"inf" for non-finite.
 std::string format_value(double v);
+void append_value(std::string& out, double v);
 double round_value(double v);
 
 // The program controls and the integration statistics as the JSON files carry them (keys name

@@ -59,6 +59,11 @@ ChannelPeaks channel_peaks(const ResultsFile& t, size_t j) {
 }
 
 void write_results_json(const std::string& path, const ResultsFile& t) {
+  write_results_json(path, t, results_fingerprint(t));
+}
+
+void write_results_json(const std::string& path, const ResultsFile& t,
+                        const std::string& fingerprint) {
   nlohmann::ordered_json j;
   j["format"] = kJsonFormat;
   j["format_version"] = kResultsFormatVersion;
@@ -70,7 +75,7 @@ void write_results_json(const std::string& path, const ResultsFile& t) {
       {"file", fs::path(stem_of(path)).filename().string() + ".csv"},
       {"rows", t.times.size()},
       {"columns", t.channels.size() + 1},
-      {"fingerprint", results_fingerprint(t)},
+      {"fingerprint", fingerprint},
       {"first_time_s", t.times.empty() ? nlohmann::json(nullptr) : number(t.times.front())},
       {"last_time_s", t.times.empty() ? nlohmann::json(nullptr) : number(t.times.back())}};
   j["controls"] = t.controls;
@@ -127,8 +132,11 @@ void write_results(const std::string& path, const RunResult& run, const nlohmann
   ResultsFile t = tabulate(run);
   t.injury = injury;
   std::string stem = stem_of(path);
-  write_results_csv(stem + ".csv", t);
-  write_results_json(stem + ".json", t);
+  // The rows are formatted once: for the CSV and for the fingerprint both files carry.
+  const std::string rows = csv_rows(t);
+  const std::string fingerprint = csv_fingerprint(rows);
+  write_results_csv(stem + ".csv", t, rows, fingerprint);
+  write_results_json(stem + ".json", t, fingerprint);
 }
 
 ResultsFile read_results_json(const std::string& path) {

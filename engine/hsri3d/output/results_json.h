@@ -21,6 +21,9 @@ namespace hsri3d {
 void write_results_json(const std::string& path, const RunResult& run,
                         const nlohmann::json& injury = nlohmann::json::object());
 void write_results_json(const std::string& path, const ResultsFile& table);
+// The same with the fingerprint of its CSV's rows already found (csv_fingerprint).
+void write_results_json(const std::string& path, const ResultsFile& table,
+                        const std::string& fingerprint);
 
 // Writes <stem>.csv and <stem>.json from one tabulation. `path` may be the stem or either file
 // name ("out/run", "out/run.csv", "out/run.json").
