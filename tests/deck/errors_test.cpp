@@ -54,12 +54,16 @@ TEST(DeckErrors, IndexOutOfRange) {
   ASSERT_EQ(all.size(), 2u);
   EXPECT_EQ(all[0].where.line, 3);
   EXPECT_EQ(all[0].field, 1);
-  EXPECT_NE(all[0].message.find("expected 1, 2 or 3"), std::string::npos) << all[0].text();
+  EXPECT_NE(all[0].message.find(
+                "expected a whole number 1-3 (the 1971 model has three segments; negative when "
+                "fields 3-5 are body dimensions), found 4."),
+            std::string::npos)
+      << all[0].text();
   EXPECT_EQ(all[1].where.line, 89);
   EXPECT_NE(all[1].message.find("no A card for segment 3 (LEGS)"), std::string::npos);
   auto d = one_error(a045_with_line(16, card('C', {"3.", "600."})));
-  EXPECT_NE(d.text().find("card C field 1 (joint index (1 neck, 2 hip)): expected a joint "
-                          "index 1 (neck) or 2 (hip), found 3."),
+  EXPECT_NE(d.text().find("card C field 1 (joint index (1 neck, 2 hip)): expected a whole number "
+                          "1-2 (the 1971 model has two joints, neck and hip), found 3."),
             std::string::npos)
       << d.text();
   d = one_error(a045_with_line(24, card('I', {"0.", "0.", "90.", "0.", "0.", "0."})));
@@ -74,7 +78,8 @@ TEST(DeckErrors, ContactSpecialCards) {
       d.text().rfind("test.deck:26: error: card J name card field 2 (edge constant lambda): ", 0),
       0u)
       << d.text();
-  EXPECT_NE(d.message.find("0 < lambda <= 0.5"), std::string::npos);
+  EXPECT_NE(d.message.find("must be above 0 and at most 0.5 (equation 2.5.2), found .6"),
+            std::string::npos);
   // Blank edge constant: the report requires one for every contact.
   d = one_error(a045_with_line(26, "   BACK SEAT"));
   EXPECT_NE(d.message.find("found a blank"), std::string::npos) << d.text();
@@ -104,7 +109,8 @@ TEST(DeckErrors, ContactSpecialCards) {
   d = one_error(
       a045_with_line(25, card('J', {"1.", "1.", "0.", "37.21", "5.31", "1.57", "1.", "15."})));
   EXPECT_EQ(d.field, 3);
-  EXPECT_NE(d.message.find("negative number (origin behind"), std::string::npos);
+  EXPECT_NE(d.message.find("expected a negative or a positive number, found 0."),
+            std::string::npos);
 }
 
 TEST(DeckErrors, DesignationNamingMissingEllipsoidOrContact) {
@@ -129,7 +135,7 @@ TEST(DeckErrors, ControlsAndSwitches) {
   EXPECT_EQ(d.field, 1);
   EXPECT_NE(d.message.find("must be positive, found 0."), std::string::npos);
   d = one_error(a045_with_line(83, card('T', {".2", "32.2", "0.", "4."})));
-  EXPECT_NE(d.message.find("summary inhibition level 0-3"), std::string::npos);
+  EXPECT_NE(d.message.find("expected a whole number 0-3, found 4."), std::string::npos);
   // No T card at all: the Z card says what is missing.
   d = one_error(a045_with_line(83, ""));
   EXPECT_EQ(d.where.line, 89);

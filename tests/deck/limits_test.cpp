@@ -37,7 +37,9 @@ TEST(DeckLimits, ThreeHundredContactTimePointsInAll) {
   EXPECT_NE(e[0].message.find("more than 300 time points"), std::string::npos) << e[0].text();
   const auto one = test::errors_of(a045_plus(card('J', {"7.", "301."})));
   ASSERT_GE(one.size(), 1u);
-  EXPECT_NE(one[0].message.find("a number of time points 0-300"), std::string::npos);
+  EXPECT_NE(one[0].message.find(
+                "expected a whole number 0-300 (Table 7: 300 time points at most), found 301."),
+            std::string::npos);
 }
 
 TEST(DeckLimits, HundredPointsPerTable) {
@@ -59,13 +61,20 @@ TEST(DeckLimits, TenEllipsoidsTwentyFiveContactsFourBelts) {
   auto e = test::errors_of(
       a045_plus(card('B', {"11.", "1.", "0.", "0.", "0.", "1.", "1.", "1."}) + "\n   ELEVEN"));
   ASSERT_EQ(e.size(), 1u);
-  EXPECT_NE(e[0].message.find("an ellipsoid number 1-10, found 11."), std::string::npos);
+  EXPECT_NE(e[0].message.find(
+                "expected a whole number 1-10 (the 1971 model has 10 ellipsoids), found 11."),
+            std::string::npos);
   e = test::errors_of(a045_plus(contact_7(1).replace(0, 4, "J26.")));
   ASSERT_EQ(e.size(), 1u);
-  EXPECT_NE(e[0].message.find("a contact number 1-25, found 26"), std::string::npos) << e[0].text();
+  EXPECT_NE(e[0].message.find(
+                "expected a whole number 1-25 (the 1971 model has 25 contact surfaces), found 26."),
+            std::string::npos)
+      << e[0].text();
   e = test::errors_of(a045_plus(card('L', {"5.", "0.", "0.", "0."})));
   ASSERT_EQ(e.size(), 1u);
-  EXPECT_NE(e[0].message.find("a belt segment index 1-4"), std::string::npos);
+  EXPECT_NE(e[0].message.find(
+                "expected a whole number 1-4 (the 1971 model has four belt segments), found 5."),
+            std::string::npos);
   // Ten ellipsoids are fine.
   std::string more;
   for (int n = 7; n <= 10; ++n)

@@ -52,7 +52,7 @@ TEST(ReportLimits, TheDeckReaderAllowsTheHalvingsTheIntegratorCanMake) {
   } catch (const DeckError& e) {
     ASSERT_EQ(e.error_count(), 1);
     EXPECT_EQ(e.diagnostics().at(0).where.line, 519);
-    EXPECT_NE(e.diagnostics().at(0).text().find("a whole number of subdivisions 0-20, found 21"),
+    EXPECT_NE(e.diagnostics().at(0).text().find("expected a whole number 0-20, found 21"),
               std::string::npos)
         << e.diagnostics().at(0).text();
   }

@@ -90,8 +90,8 @@ TEST(ScenarioErrors, TheReportsLimitsAreChecksOfThe1971Model) {
     FAIL() << "eleven ellipsoids compiled";
   } catch (const DeckError& e) {
     EXPECT_TRUE(has(e.what(),
-                    "many.yaml:13:8: error: ellipsoids.e11 (ellipsoid number): expected an "
-                    "ellipsoid number 1-10, found 11."))
+                    "many.yaml:13:8: error: ellipsoids.e11 (ellipsoid number): expected a whole "
+                    "number 1-10 (the 1971 model has 10 ellipsoids), found 11."))
         << e.what();
   }
 }

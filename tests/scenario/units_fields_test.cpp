@@ -142,10 +142,14 @@ TEST(Fields, TheSchemaAndTheKeyTableInDocsAreWrittenFromTheTable) {
   ASSERT_NE(b, std::string::npos);
   EXPECT_EQ(md.substr(a + begin.size(), b - a - begin.size()), scenario_keys_markdown())
       << "write build/hsri3d schema --markdown between the markers of docs/scenario.md";
-  // A few keys as the table gives them.
+  // A few keys as the table gives them, with their ranges.
   EXPECT_NE(scenario_keys_markdown().find("| `belts.*.slack` | slack at t=0, in (negative "
-                                          "preloads) | `in` (in, m, mm, cm, ft) | M 6 |"),
+                                          "preloads) | `in` (in, m, mm, cm, ft) |  | M 6 |"),
             std::string::npos);
+  EXPECT_NE(
+      scenario_keys_markdown().find("| `contacts.*.edge_constant` | edge constant lambda |  | "
+                                    "> 0 and <= 0.5 (equation 2.5.2) | J 2 |"),
+      std::string::npos);
 }
 
 }  // namespace

@@ -64,36 +64,29 @@ double DeckCompiler::value(const CardRecord& c, int field) const {
   return number(c, field).value_or(0.0);
 }
 
-std::optional<int> DeckCompiler::whole(const CardRecord& c, int field, int lo, int hi,
-                                       const std::string& expected) {
+std::optional<double> DeckCompiler::checked(const CardRecord& c, int field) {
   const auto v = number(c, field);
   if (!v) return std::nullopt;
-  if (*v != std::floor(*v) || *v < lo || *v > hi) {
-    const CardField* f = c.field(field);
-    error(c, field, "expected " + expected + ", found " + (f->blank ? "a blank" : f->trimmed()));
+  const CardSpec* spec = card_spec(c);
+  const FieldSpec* f = spec ? spec->field(field) : nullptr;
+  if (f && !in_range(*f, *v)) {
+    const CardField* cf = c.field(field);
+    error(c, field, range_message(*f, cf->blank ? "a blank" : cf->trimmed()));
     return std::nullopt;
   }
+  return v;
+}
+
+std::optional<int> DeckCompiler::checked_whole(const CardRecord& c, int field) {
+  const auto v = checked(c, field);
+  if (!v) return std::nullopt;
   return static_cast<int>(*v);
 }
 
-bool DeckCompiler::non_negative(const CardRecord& c, int field) {
-  const auto v = number(c, field);
-  if (v && *v < 0) {
-    error(c, field, "must not be negative, found " + c.field(field)->trimmed());
-    return false;
-  }
-  return v.has_value();
-}
-
-bool DeckCompiler::positive(const CardRecord& c, int field) {
-  const auto v = number(c, field);
-  if (v && *v <= 0) {
-    const CardField* f = c.field(field);
-    error(c, field,
-          "must be positive, found " + (f->blank ? std::string("a blank") : f->trimmed()));
-    return false;
-  }
-  return v.has_value();
+bool DeckCompiler::check_fields(const CardRecord& c, int from, int to) {
+  bool ok = true;
+  for (int f = from; f <= to; ++f) ok = checked(c, f).has_value() && ok;
+  return ok;
 }
 
 void DeckCompiler::apply(const CardRecord& c) {
@@ -259,8 +252,9 @@ void DeckCompiler::resolve_tolerances(Model& m, const CardRecord& z) {
   InjuryTolerances& t = m.tolerances;
   double* values[7] = {&t.severity_index, &t.pitch_concussion, &t.head_side_accel, &t.chest_force,
                        &t.knee_force,     &t.chest_ap_accel,   &t.chest_si_accel};
+  const CardSpec& form0 = *card_spec('X', CardKind::Standard, "0");
   for (int i = 0; i < 7; ++i)
-    *values[i] = tolerance_given_[i] != 0.0 ? tolerance_given_[i] : kToleranceDefaults[i];
+    *values[i] = tolerance_given_[i] != 0.0 ? tolerance_given_[i] : form0.field(i + 2)->zero_takes;
   const bool flex = t.flexible_torso;
   t.angles_given = angles_given_;
   for (int j = 0; j < 2; ++j)

@@ -63,10 +63,13 @@ class DeckCompiler {
   // field access: nullopt when the field is not a number (already reported)
   std::optional<double> number(const CardRecord& card, int field) const;
   double value(const CardRecord& card, int field) const;  // 0 when not a number
-  std::optional<int> whole(const CardRecord& card, int field, int lo, int hi,
-                           const std::string& expected);
-  bool non_negative(const CardRecord& card, int field);
-  bool positive(const CardRecord& card, int field);
+  // The field checked against its range in the table of card fields (deck/fields.h): nullopt
+  // when it is not a number or lies outside the range (reported with the table's message).
+  std::optional<double> checked(const CardRecord& card, int field);
+  std::optional<int> checked_whole(const CardRecord& card, int field);
+  // Fields from..to of the card checked so (every one, so that each problem is reported);
+  // false when any is not a number or out of its range.
+  bool check_fields(const CardRecord& card, int from, int to);
 
   void apply_card(const CardRecord& c);
   void card_a(const CardRecord& c);

@@ -17,10 +17,8 @@ using namespace deck_detail;
 void DeckCompiler::card_l(const CardRecord& c) {
   check_numbers(c, 8);
   for (const auto& s : c.special) check_numbers(s, 2);
-  const auto n = whole(c, 1, 1, kBeltSegments, "a belt segment index 1-4");
-  if (!n) return;
-  for (int f = 2; f <= 8; ++f)
-    if (!number(c, f)) return;
+  const auto n = checked_whole(c, 1);
+  if (!n || !check_fields(c, 2, 8)) return;
   BeltSegment& b = state_.belts[*n - 1];
   b.defined = true;
   b.anchor_v = Vec3(value(c, 2), value(c, 3), value(c, 4));
@@ -31,7 +29,7 @@ void DeckCompiler::card_l(const CardRecord& c) {
   b.where = c.where;
   if (value(c, 8) != 0.0 && !c.special.empty()) {
     const CardRecord& s = c.special[0];
-    if (!non_negative(s, 1) || !non_negative(s, 2)) return;
+    if (!check_fields(s, 1, 2)) return;
     b.law.fmax = value(s, 1);
     b.law.unloading_slope = value(s, 2);
     if (b.law.fmax > 0 && b.law.unloading_slope <= 0)
@@ -42,12 +40,8 @@ void DeckCompiler::card_l(const CardRecord& c) {
 // M card: a belt segment's load-deflection law, slack, use and tolerance (Table 7).
 void DeckCompiler::card_m(const CardRecord& c) {
   check_numbers(c, 8);
-  const auto n = whole(c, 1, 1, kBeltSegments, "a belt segment index 1-4");
-  if (!n) return;
-  bool ok = non_negative(c, 5);
-  ok = non_negative(c, 8) && ok;
-  for (int f = 2; f <= 7; ++f) ok = number(c, f).has_value() && ok;
-  if (!ok) return;
+  const auto n = checked_whole(c, 1);
+  if (!n || !check_fields(c, 2, 8)) return;
   BeltSegment& b = state_.belts[*n - 1];
   b.law.k1 = value(c, 2);
   b.law.k2 = value(c, 3);

@@ -7,6 +7,7 @@
 #include "hsri3d/deck/body_dimensions.h"
 #include "hsri3d/deck/compiler.h"
 #include "hsri3d/deck/compiler_util.h"
+#include "hsri3d/deck/fields.h"
 #include "hsri3d/deck/number.h"
 
 namespace hsri3d {
@@ -26,6 +27,12 @@ void DeckCompiler::card_p(const CardRecord& c) {
       continue;
     }
     if (*t < 0) {
+      // A negative time ends the sequence (Table 7), so a deck's last card has one; a word
+      // after it (a scenario's words[] gives the end itself) has a time out of its range.
+      if (&s != &c.special.back()) {
+        error(s, 2, range_message(*card_spec(s)->field(2), s.field(2)->trimmed()));
+        ok = false;
+      }
       ended = true;
       break;
     }
@@ -62,16 +69,7 @@ void DeckCompiler::card_p(const CardRecord& c) {
 // R card: integration controls (Table 7, 4.4).
 void DeckCompiler::card_r(const CardRecord& c) {
   check_numbers(c, 8);
-  bool ok = positive(c, 1);
-  ok = positive(c, 2) && ok;
-  const auto starter =
-      whole(c, 3, 0, 2, "a starting method 0 (Euler), 1 (modified Runge-Kutta) or 2 (Runge-Kutta)");
-  const auto pc = whole(c, 4, 0, 1, "a predictor-corrector 0 (Adams-Moulton) or 1 (Milne-Hamming)");
-  ok = non_negative(c, 5) && ok;
-  const auto rec = whole(c, 6, 0, 3, "a recording control 0-3");
-  ok = non_negative(c, 7) && ok;
-  ok = non_negative(c, 8) && ok;
-  if (!ok || !starter || !pc || !rec) return;
+  if (!check_fields(c, 1, 8)) return;
   IntegrationControls& r = state_.controls;
   r.dt_max = value(c, 1);
   r.dt_print = value(c, 2);
@@ -80,10 +78,10 @@ void DeckCompiler::card_r(const CardRecord& c) {
     error(c, 2,
           "the print time step must be an integral multiple of the maximum time step " +
               fmt_number(r.dt_max) + " s, found " + fmt_number(r.dt_print) + " s");
-  r.starter = *starter;
-  r.predictor_corrector = *pc;
+  r.starter = static_cast<int>(value(c, 3));
+  r.predictor_corrector = static_cast<int>(value(c, 4));
   r.accel_min_magnitude = value(c, 5);
-  r.recording = *rec;
+  r.recording = static_cast<int>(value(c, 6));
   r.velocity_change_limit = value(c, 7);
   r.extrapolation_change_limit = value(c, 8);
   r_card_ = c;
@@ -92,19 +90,14 @@ void DeckCompiler::card_r(const CardRecord& c) {
 // S card and its weights card (Table 7, 4.4): weights normalized to add to one (Table 8).
 void DeckCompiler::card_s(const CardRecord& c) {
   check_numbers(c, 4);
-  bool ok = positive(c, 1);
-  ok = non_negative(c, 2) && ok;
-  const auto nmax = whole(c, 3, 0, kMaxSubdivisions, "a whole number of subdivisions 0-20");
-  ok = non_negative(c, 4) && ok;
+  bool ok = check_fields(c, 1, 4);
   if (c.special.empty()) return;
   const CardRecord& w = c.special[0];
   check_numbers(w, 12);
+  ok = check_fields(w, 1, 12) && ok;
   double sum = 0.0;
-  for (int f = 1; f <= 12; ++f) {
-    ok = non_negative(w, f) && ok;
-    sum += value(w, f);
-  }
-  if (!ok || !nmax) return;
+  for (int f = 1; f <= 12; ++f) sum += value(w, f);
+  if (!ok) return;
   if (sum <= 0.0) {
     error(w, 0,
           "the twelve integration weights are all zero (Table 8: an error); give the "
@@ -114,7 +107,7 @@ void DeckCompiler::card_s(const CardRecord& c) {
   IntegrationControls& r = state_.controls;
   r.velocity_convergence = value(c, 1);
   r.time_epsilon = value(c, 2);
-  r.max_subdivisions = *nmax;
+  r.max_subdivisions = static_cast<int>(value(c, 3));
   r.execution_time_limit_min = value(c, 4);
   for (int f = 1; f <= 12; ++f) r.weights[f - 1] = value(w, f) / sum;
   s_card_ = true;
@@ -123,16 +116,13 @@ void DeckCompiler::card_s(const CardRecord& c) {
 // T card: run switches (Table 7).
 void DeckCompiler::card_t(const CardRecord& c) {
   check_numbers(c, 6);
-  bool ok = positive(c, 1);
-  const auto level = whole(c, 4, 0, 3, "a summary inhibition level 0-3");
-  for (int f : {2, 3, 5, 6}) ok = number(c, f).has_value() && ok;
-  if (!ok || !level) return;
+  if (!check_fields(c, 1, 6)) return;
   RunSwitches& s = state_.switches;
   s.t_max = value(c, 1);
   const double g = value(c, 2);
   s.gravity = (g < 0 ? 32.2 : g) * 12.0;  // ft/s^2 -> in/s^2 (32.2 ft/s^2 = 386.4 in/s^2)
   s.list_input = value(c, 3) == 0.0;
-  s.summary_inhibition = *level;
+  s.summary_inhibition = static_cast<int>(value(c, 4));
   s.initial_relative = value(c, 5) != 0.0;
   s.energy = value(c, 6) != 0.0;
   t_card_ = c;
@@ -146,16 +136,11 @@ void DeckCompiler::card_v(const CardRecord& c) {
 // takes the report's default.
 void DeckCompiler::card_x(const CardRecord& c) {
   check_numbers(c, 8);
-  const auto form = whole(c, 1, 0, 2, "a tolerance specification index 0, 1 or 2");
-  if (!form) return;
+  const auto form = checked_whole(c, 1);
+  if (!form || !check_fields(c, 2, 8)) return;
   if (*form == 0) {
-    bool ok = true;
-    for (int f = 2; f <= 8; ++f) ok = non_negative(c, f) && ok;
-    if (!ok) return;
     for (int f = 2; f <= 8; ++f) tolerance_given_[f - 2] = value(c, f);
   } else {
-    for (int f = 2; f <= 8; ++f)
-      if (!number(c, f)) return;
     auto& given = *form == 1 ? angle_lower_given_ : angle_upper_given_;
     for (int f = 2; f <= 7; ++f) given[(f - 2) / 3][(f - 2) % 3] = value(c, f);
     if (*form == 1) state_.tolerances.flexible_torso = value(c, 8) != 0.0;
@@ -169,16 +154,7 @@ void DeckCompiler::card_x(const CardRecord& c) {
 // Y card and its names card: event probabilities (Table 7).
 void DeckCompiler::card_y(const CardRecord& c) {
   check_numbers(c, 3);
-  bool ok = true;
-  for (int f = 1; f <= 3; ++f) {
-    if (auto p = number(c, f); p && (*p < 0 || *p > 1)) {
-      error(c, f, "a probability must be in the range 0 to 1, found " + c.field(f)->trimmed());
-      ok = false;
-    } else if (!p) {
-      ok = false;
-    }
-  }
-  if (!ok) return;
+  if (!check_fields(c, 1, 3)) return;
   EventProbabilities& e = state_.probabilities;
   e.given = true;
   for (int f = 1; f <= 3; ++f) e.p[f - 1] = value(c, f);

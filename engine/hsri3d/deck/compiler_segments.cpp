@@ -7,6 +7,7 @@
 #include "hsri3d/deck/body_dimensions.h"
 #include "hsri3d/deck/compiler.h"
 #include "hsri3d/deck/compiler_util.h"
+#include "hsri3d/deck/fields.h"
 #include "hsri3d/deck/number.h"
 
 namespace hsri3d {
@@ -18,19 +19,15 @@ void DeckCompiler::card_a(const CardRecord& c) {
   check_numbers(c, 7);
   const auto n = number(c, 1);
   if (!n) return;
-  if (*n != std::floor(*n) || std::fabs(*n) < 1 || std::fabs(*n) > 3) {
-    error(c, 1,
-          "expected 1, 2 or 3 (negative when fields 3-5 are body dimensions), found " +
-              c.field(1)->trimmed());
+  // The segment number's sign chooses the card's form; its magnitude is checked.
+  const FieldSpec& f1 = *card_spec(c)->field(1);
+  if (!in_range(f1, std::fabs(*n))) {
+    error(c, 1, range_message(f1, c.field(1)->trimmed()));
     return;
   }
   const int s = static_cast<int>(std::fabs(*n)) - 1;
   const bool dims = *n < 0;
-  bool ok = positive(c, 2);
-  for (int f = 3; f <= 5; ++f) ok = positive(c, f) && ok;
-  ok = non_negative(c, 6) && ok;
-  ok = non_negative(c, 7) && ok;
-  if (!ok) return;
+  if (!check_fields(c, 2, 7)) return;
   SegmentProperties& p = state_.segments[s];
   p.mass = value(c, 2);
   p.inertia_from_dimensions = dims;
@@ -52,8 +49,8 @@ void DeckCompiler::card_a(const CardRecord& c) {
 void DeckCompiler::card_b(const CardRecord& c) {
   check_numbers(c, 8);
   for (const auto& s : c.special) check_numbers(s, 1);
-  const auto m = whole(c, 1, 1, kMaxEllipsoids, "an ellipsoid number 1-10");
-  const auto seg = whole(c, 2, 0, 3, "a body segment number 1-3 (0 removes the ellipsoid)");
+  const auto m = checked_whole(c, 1);
+  const auto seg = checked_whole(c, 2);
   if (!m || !seg) return;
   Ellipsoid& e = state_.ellipsoids[*m - 1];
   if (*seg == 0) {
@@ -74,9 +71,7 @@ void DeckCompiler::card_b(const CardRecord& c) {
     e.present = true;
     return;
   }
-  bool ok = true;
-  for (int f = 6; f <= 8; ++f) ok = positive(c, f) && ok;
-  if (!ok) return;
+  if (!check_fields(c, 6, 8)) return;
   e.present = true;
   e.number = *m;
   e.segment = static_cast<Segment>(*seg - 1);
@@ -90,14 +85,8 @@ void DeckCompiler::card_b(const CardRecord& c) {
 // C and D cards: neck and hip joints (Table 7, Figure 13), angles in degrees on the cards.
 void DeckCompiler::card_cd(const CardRecord& c) {
   check_numbers(c, 8);
-  const auto j = whole(c, 1, 1, 2, "a joint index 1 (neck) or 2 (hip)");
-  if (!j) return;
-  bool ok = true;
-  for (int f = 2; f <= 8; ++f) {
-    const bool pitch_angle = c.letter == 'D' && (f == 4 || f == 6);
-    if (!pitch_angle) ok = non_negative(c, f) && ok;
-  }
-  if (!ok) return;
+  const auto j = checked_whole(c, 1);
+  if (!j || !check_fields(c, 2, 8)) return;
   JointProperties& p = state_.joints[*j - 1];
   if (c.letter == 'C') {
     p.elastic[0] = value(c, 2);

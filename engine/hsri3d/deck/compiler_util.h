@@ -1,6 +1,6 @@
 #pragma once
 // Small helpers shared by the deck compiler's files (compiler*.cpp): numbers in messages, the
-// closeness of two times, and the defaults of the X card (Table 7).
+// closeness of two times.
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +19,4 @@ inline std::string fmt_number(double v) {
 inline bool near_equal(double a, double b) {
   return std::fabs(a - b) <= 1e-12 * std::max({1.0, std::fabs(a), std::fabs(b)});
 }
-
-// The X card form 0 defaults (Table 7), in the order of fields 2-8.
-constexpr double kToleranceDefaults[7] = {1000, 2000, 46, 1800, 1500, 45, 25};
 }  // namespace hsri3d::deck_detail

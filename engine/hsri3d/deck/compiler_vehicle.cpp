@@ -18,9 +18,8 @@ using namespace deck_detail;
 void DeckCompiler::card_j(const CardRecord& c) {
   check_numbers(c, 8);
   for (const auto& s : c.special) check_numbers(s, s.kind == CardKind::ContactName ? 4 : 10);
-  const auto k = whole(c, 1, 1, kMaxContacts, "a contact number 1-25");
-  const auto count = whole(c, 2, 0, kMaxContactTimePoints,
-                           "a number of time points 0-300 (0 removes the contact)");
+  const auto k = checked_whole(c, 1);
+  const auto count = checked_whole(c, 2);
   if (!k || !count) return;
   ContactSurface& s = state_.contacts[*k - 1];
   if (*count == 0) {
@@ -41,16 +40,7 @@ void DeckCompiler::card_j(const CardRecord& c) {
     s.present = true;  // the special cards that follow are read but not used (docs/deck.md)
     return;
   }
-  bool ok = true;
-  if (auto side = number(c, 3); side && *side == 0.0) {
-    error(c, 3,
-          "expected a negative number (origin behind the contact) or a positive one "
-          "(origin in front), found " +
-              (c.field(3)->blank ? std::string("a blank") : c.field(3)->trimmed()));
-    ok = false;
-  }
-  ok = non_negative(c, 7) && ok;
-  ok = non_negative(c, 8) && ok;
+  bool ok = check_fields(c, 3, 8);
   ContactSurface n;
   n.present = true;
   n.number = *k;
@@ -65,18 +55,12 @@ void DeckCompiler::card_j(const CardRecord& c) {
   if (c.special.empty()) return;  // the input ended (reported by the reader)
   const CardRecord& name = c.special[0];
   n.name = name.field(1)->trimmed();
-  if (auto lambda = number(name, 2)) {
-    // (2.5.2): the edge constant must lie in 0 < lambda <= .5.
-    if (!(*lambda > 0 && *lambda <= 0.5)) {
-      error(name, 2,
-            "the edge constant must lie in 0 < lambda <= 0.5 (equation 2.5.2), found " +
-                (name.field(2)->blank ? std::string("a blank") : name.field(2)->trimmed()));
-      ok = false;
-    }
+  // (2.5.2): the edge constant lies in 0 < lambda <= .5 (its range in the table).
+  if (auto lambda = checked(name, 2))
     n.edge_constant = *lambda;
-  }
-  ok = non_negative(name, 3) && ok;
-  ok = non_negative(name, 4) && ok;
+  else
+    ok = false;
+  ok = check_fields(name, 3, 4) && ok;
   n.law.fmax = value(name, 3);
   n.law.unloading_slope = value(name, 4);
   if (n.law.fmax > 0 && n.law.unloading_slope <= 0) {
@@ -88,9 +72,7 @@ void DeckCompiler::card_j(const CardRecord& c) {
   for (int t = 1; t <= given; ++t) {
     const CardRecord& p = c.special[t];
     CornerKeyframe kf;
-    bool card_ok = true;
-    for (int f = 1; f <= 10; ++f) card_ok = number(p, f).has_value() && card_ok;
-    if (!card_ok) {
+    if (!check_fields(p, 1, 10)) {
       ok = false;
       continue;
     }
@@ -129,13 +111,13 @@ void DeckCompiler::card_k(const CardRecord& c) {
   for (int f = 1; f <= 8; ++f)
     if (!number(c, f)) return;
   Designations d;
-  const auto first = whole(c, 1, 0, kMaxContacts, "a seat back contact number 0-25");
+  const auto first = checked_whole(c, 1);
   if (!first) return;
   int from = 2;
   if (*first != 0) {
-    const auto cushion = whole(c, 2, 0, kMaxContacts, "a seat cushion contact number 0-25");
-    const auto chest = whole(c, 3, 0, kMaxEllipsoids, "a chest ellipsoid number 0-10");
-    const auto knee = whole(c, 4, 0, kMaxEllipsoids, "a knee ellipsoid number 0-10");
+    const auto cushion = checked_whole(c, 2);
+    const auto chest = checked_whole(c, 3);
+    const auto knee = checked_whole(c, 4);
     if (!cushion || !chest || !knee) return;
     d.seat_back = *first;
     d.seat_cushion = *cushion;
@@ -146,7 +128,7 @@ void DeckCompiler::card_k(const CardRecord& c) {
   for (int f = from; f <= 8; ++f) {
     // "The first zero or blank field encountered from left to right terminates the card."
     if (value(c, f) == 0.0) break;
-    const auto n = whole(c, f, 1, kMaxContacts, "a contact number 1-25");
+    const auto n = checked_whole(c, f);
     if (!n) return;
     d.forward_contacts.push_back(*n);
   }
@@ -161,8 +143,8 @@ void DeckCompiler::card_n(const CardRecord& c) {
     error(c, 1, "table 7 is the debug word table: give its words on P cards");
     return;
   }
-  const auto n = whole(c, 1, 1, 6, "an acceleration table number 1-6");
-  if (!n || !non_negative(c, 2) || !number(c, 3)) return;
+  const auto n = checked_whole(c, 1);
+  if (!n || !check_fields(c, 2, 3)) return;
   auto& table = tables_[*n - 1];
   const double t = value(c, 2), a = value(c, 3);
   for (TablePoint& p : table) {
@@ -189,8 +171,8 @@ void DeckCompiler::card_n(const CardRecord& c) {
 // O card: delete the points of a table in the closed time range [field 2, field 3] (DETAB).
 void DeckCompiler::card_o(const CardRecord& c) {
   check_numbers(c, 3);
-  const auto n = whole(c, 1, 1, 7, "a table number 1-6 (acceleration) or 7 (debug words)");
-  const auto lo = number(c, 2), hi = number(c, 3);
+  const auto n = checked_whole(c, 1);
+  const auto lo = checked(c, 2), hi = checked(c, 3);
   if (!n || !lo || !hi) return;
   if (*lo > *hi) {
     error(c, 3,
@@ -221,17 +203,16 @@ void DeckCompiler::card_o(const CardRecord& c) {
 // U card: profile modifiers; a present card's blank fields are zero (Table 9 echoes 1,0,0,...).
 void DeckCompiler::card_u(const CardRecord& c) {
   check_numbers(c, 6);
-  for (int f = 1; f <= 6; ++f)
-    if (!number(c, f)) return;
+  if (!check_fields(c, 1, 6)) return;
   for (int f = 1; f <= 6; ++f) state_.profile_modifiers[f - 1] = value(c, f);
 }
 
 // W card: ellipsoid-contact inhibition (Table 7).
 void DeckCompiler::card_w(const CardRecord& c) {
   check_numbers(c, 3);
-  const auto m = whole(c, 1, 1, kMaxEllipsoids, "an ellipsoid number 1-10");
-  const auto k = whole(c, 2, 1, kMaxContacts, "a contact number 1-25");
-  const auto mode = number(c, 3);
+  const auto m = checked_whole(c, 1);
+  const auto k = checked_whole(c, 2);
+  const auto mode = checked(c, 3);
   if (!m || !k || !mode) return;
   auto& list = state_.inhibitions;
   std::erase_if(list, [&](const Inhibition& w) { return w.ellipsoid == *m && w.contact == *k; });

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 namespace hsri3d {
 
@@ -29,14 +30,32 @@ FieldSpec whole(int n, const char* key, const char* meaning, int lo, int hi, con
   f.choices = choices;
   return f;
 }
-FieldSpec id(int n, const char* meaning) { return num(n, "", meaning, "", R::Identifier); }
-FieldSpec derived(int n, const char* meaning) { return num(n, "", meaning, "", R::Derived); }
+// Field 1 selecting the object: a whole number lo..hi; `note` says where the limit comes from.
+FieldSpec id(int n, const char* meaning, int lo, int hi, const char* note) {
+  FieldSpec f = num(n, "", meaning, "", R::Identifier);
+  f.lo = lo;
+  f.hi = hi;
+  f.note = note;
+  return f;
+}
+// A field read as zero/non-zero (Switch) or by its sign (Sign, NonZero), named in a scenario.
+FieldSpec read_by(R range, int n, const char* key, const char* meaning, const char* choices,
+                  double fallback = 0.0) {
+  FieldSpec f = num(n, key, meaning, "", range, fallback);
+  f.choices = choices;
+  return f;
+}
 FieldSpec text(int n, const char* key, const char* meaning) {
   return num(n, key, meaning, "", R::Text);
 }
-FieldSpec ref(int n, const char* key, const char* meaning, const char* to) {
-  FieldSpec f = num(n, key, meaning, "", R::NonNegative);
+const char* const kEllipsoidLimit = "the 1971 model has 10 ellipsoids";
+const char* const kContactLimit = "the 1971 model has 25 contact surfaces";
+// The number of a contact or an ellipsoid; lo 0 where 0 means none.
+FieldSpec ref(int n, const char* key, const char* meaning, const char* to, int lo) {
+  const bool contacts = to[0] == 'c';
+  FieldSpec f = whole(n, key, meaning, lo, contacts ? kMaxContacts : kMaxEllipsoids, "");
   f.refers_to = to;
+  f.note = contacts ? kContactLimit : kEllipsoidLimit;
   return f;
 }
 
@@ -55,7 +74,9 @@ CardSpec card(char letter, CardKind kind, const char* variant, const char* objec
 
 const char* const kSegmentNumber =
     "body segment number (1 torso, 2 head, 3 legs; negative: fields 3-5 are body dimensions)";
-const char* const kSegments = "torso|head|legs";
+const char* const kSegmentNames = "torso|head|legs";
+const char* const kJointLimit = "the 1971 model has two joints, neck and hip";
+const char* const kBeltLimit = "the 1971 model has four belt segments";
 const char* const kJoints = "neck|hip";
 const char* const kBelts = "left_shoulder|right_shoulder|left_lap|right_lap";
 const char* const kPulses = "x|y|z|yaw|pitch|roll";
@@ -68,11 +89,14 @@ std::vector<CardSpec> make_specs() {
   for (const char* variant : {"inertia", "dimensions"}) {
     const bool dims = variant[0] == 'd';
     s.push_back(card(
-        'A', K::Standard, variant, "segments.{}", kSegments,
+        'A', K::Standard, variant, "segments.{}", kSegmentNames,
         dims ? "a body segment: mass, body dimensions (the program computes the moments of "
                "inertia), joint distances"
              : "a body segment: mass, principal moments of inertia, joint distances",
-        {id(1, kSegmentNumber), num(2, "mass", "mass, lb s^2/in", "lb s^2/in", R::Positive),
+        {id(1, kSegmentNumber, 1, kSegments,
+            "the 1971 model has three segments; negative when fields 3-5 are body "
+            "dimensions"),
+         num(2, "mass", "mass, lb s^2/in", "lb s^2/in", R::Positive),
          num(3, dims ? "dimensions[0]" : "inertia[0]",
              "moment of inertia about i, lb in s^2 (or thickness t, in)", dims ? "in" : "lb in s^2",
              R::Positive),
@@ -87,7 +111,7 @@ std::vector<CardSpec> make_specs() {
   }
   s.push_back(card('B', K::Standard, "", "ellipsoids.{}", "",
                    "a contact ellipsoid fixed in a body segment, axes parallel to the segment's",
-                   {id(1, "ellipsoid number"),
+                   {id(1, "ellipsoid number", 1, kMaxEllipsoids, kEllipsoidLimit),
                     whole(2, "segment", "body segment number (0 removes the ellipsoid)", 0, 3,
                           "removed=0|torso=1|head=2|legs=3"),
                     num(3, "center[0]", "center x in the segment system, in", "in"),
@@ -100,7 +124,7 @@ std::vector<CardSpec> make_specs() {
                    {text(1, "label", "ellipsoid name")}));
   s.push_back(card(
       'C', K::Standard, "", "joints.{}", kJoints, "a joint's yaw and roll springs, stops, damping",
-      {id(1, "joint index (1 neck, 2 hip)"),
+      {id(1, "joint index (1 neck, 2 hip)", 1, 2, kJointLimit),
        num(2, "yaw.spring", "yaw elastic constant, in lb/rad", "in lb/rad", R::NonNegative),
        num(3, "yaw.stop_spring", "yaw stop elastic constant, in lb/rad", "in lb/rad",
            R::NonNegative),
@@ -113,7 +137,7 @@ std::vector<CardSpec> make_specs() {
            R::NonNegative)}));
   s.push_back(card(
       'D', K::Standard, "", "joints.{}", kJoints, "a joint's pitch spring, stops and damping",
-      {id(1, "joint index (1 neck, 2 hip)"),
+      {id(1, "joint index (1 neck, 2 hip)", 1, 2, kJointLimit),
        num(2, "pitch.spring", "pitch elastic constant, in lb/rad", "in lb/rad", R::NonNegative),
        num(3, "pitch.upper_stop_spring", "upper pitch stop elastic constant, in lb/rad",
            "in lb/rad", R::NonNegative),
@@ -166,22 +190,34 @@ std::vector<CardSpec> make_specs() {
                     num(4, "vehicle.rates[1]", "initial vehicle pitch rate, deg/s", "deg/s"),
                     num(5, "vehicle.angles[2]", "initial vehicle roll, deg", "deg"),
                     num(6, "vehicle.rates[2]", "initial vehicle roll rate, deg/s", "deg/s")}));
-  s.push_back(
-      card('J', K::Standard, "", "contacts.{}", "",
-           "a contact surface (parallelogram) attached to the vehicle and its load-deflection law",
-           {id(1, "contact number"), derived(2, "number of time points (0 removes the contact)"),
-            whole(3, "origin", "side of the origin (negative: behind, positive: in front)", -1, 1,
-                  "behind=-1|in_front=1", -1),
-            num(4, "k1", "linear elastic coefficient k1, lb/in", "lb/in"),
-            num(5, "k2", "quadratic elastic coefficient k2, lb/in^2", "lb/in^2"),
-            num(6, "k3", "cubic elastic coefficient k3, lb/in^3", "lb/in^3"),
-            num(7, "damping", "linear damping coefficient, lb s/in", "lb s/in", R::NonNegative),
-            num(8, "penetration_limit", "penetration limit, in", "in", R::NonNegative)}));
+  s.push_back(card(
+      'J', K::Standard, "", "contacts.{}", "",
+      "a contact surface (parallelogram) attached to the vehicle and its load-deflection law",
+      {id(1, "contact number", 1, kMaxContacts, kContactLimit),
+       [] {
+         FieldSpec f = whole(2, "", "number of time points (0 removes the contact)", 0,
+                             kMaxContactTimePoints, "");
+         f.note = "Table 7: 300 time points at most";
+         return f;
+       }(),
+       read_by(R::NonZero, 3, "origin", "side of the origin (negative: behind, positive: in front)",
+               "behind=-1|in_front=1", -1),
+       num(4, "k1", "linear elastic coefficient k1, lb/in", "lb/in"),
+       num(5, "k2", "quadratic elastic coefficient k2, lb/in^2", "lb/in^2"),
+       num(6, "k3", "cubic elastic coefficient k3, lb/in^3", "lb/in^3"),
+       num(7, "damping", "linear damping coefficient, lb s/in", "lb s/in", R::NonNegative),
+       num(8, "penetration_limit", "penetration limit, in", "in", R::NonNegative)}));
   s.push_back(card(
       'J', K::ContactName, "", "contacts.{}", "",
       "the contact's name card: name, edge constant, saturation",
       {text(1, "label", "contact name"),
-       num(2, "edge_constant", "edge constant lambda", "", R::Positive, 0.5),
+       [] {
+         FieldSpec f = num(2, "edge_constant", "edge constant lambda", "", R::AboveAtMost, 0.5);
+         f.lo = 0.0;
+         f.hi = 0.5;
+         f.note = "equation 2.5.2";
+         return f;
+       }(),
        num(3, "saturation_force", "maximum force Fmax, lb (0: no saturation)", "lb",
            R::NonNegative),
        num(4, "unloading_slope", "saturation unloading slope D, lb/in", "lb/in", R::NonNegative)}));
@@ -198,69 +234,75 @@ std::vector<CardSpec> make_specs() {
   s.push_back(
       card('K', K::Standard, "full", "injury.designations", "",
            "which contacts and ellipsoids the injury data reads (seat, chest, knee, forward)",
-           {ref(1, "seat_back", "seat back contact number", "contacts"),
-            ref(2, "seat_cushion", "seat cushion contact number", "contacts"),
-            ref(3, "chest", "chest ellipsoid number", "ellipsoids"),
-            ref(4, "knee", "knee ellipsoid number", "ellipsoids"),
-            ref(5, "forward_structure[0]", "forward structure contact number", "contacts"),
-            ref(6, "forward_structure[1]", "forward structure contact number", "contacts"),
-            ref(7, "forward_structure[2]", "forward structure contact number", "contacts"),
-            ref(8, "forward_structure[3]", "forward structure contact number", "contacts")}));
+           {ref(1, "seat_back", "seat back contact number", "contacts", 0),
+            ref(2, "seat_cushion", "seat cushion contact number", "contacts", 0),
+            ref(3, "chest", "chest ellipsoid number", "ellipsoids", 0),
+            ref(4, "knee", "knee ellipsoid number", "ellipsoids", 0),
+            ref(5, "forward_structure[0]", "forward structure contact number", "contacts", 0),
+            ref(6, "forward_structure[1]", "forward structure contact number", "contacts", 0),
+            ref(7, "forward_structure[2]", "forward structure contact number", "contacts", 0),
+            ref(8, "forward_structure[3]", "forward structure contact number", "contacts", 0)}));
   {
-    std::vector<FieldSpec> f{derived(1, "seat back contact number")};
+    std::vector<FieldSpec> f{num(1, "", "seat back contact number (0: this form)", "")};
     static const char* keys[] = {"forward_structure[0]", "forward_structure[1]",
                                  "forward_structure[2]", "forward_structure[3]",
                                  "forward_structure[4]", "forward_structure[5]",
                                  "forward_structure[6]"};
     for (int n = 2; n <= 8; ++n)
-      f.push_back(ref(n, keys[n - 2], "forward structure contact number", "contacts"));
+      f.push_back(ref(n, keys[n - 2], "forward structure contact number", "contacts", 0));
     s.push_back(card('K', K::Standard, "forward", "injury.designations", "",
                      "forward structure contacts only (K field 1 = 0)", std::move(f)));
   }
   s.push_back(card(
       'L', K::Standard, "", "belts.{}", kBelts, "a belt segment's anchor and attachment points",
-      {id(1, "belt segment index (1 left shoulder, 2 right shoulder, 3 left lap, 4 right lap)"),
+      {id(1, "belt segment index (1 left shoulder, 2 right shoulder, 3 left lap, 4 right lap)", 1,
+          kBeltSegments, kBeltLimit),
        num(2, "anchor[0]", "anchor x in the vehicle, in", "in"),
        num(3, "anchor[1]", "anchor y in the vehicle, in", "in"),
        num(4, "anchor[2]", "anchor z in the vehicle, in", "in"),
        num(5, "attachment[0]", "attachment x on the torso, in", "in"),
        num(6, "attachment[1]", "attachment y on the torso, in", "in"),
        num(7, "attachment[2]", "attachment z on the torso, in", "in"),
-       derived(8, "saturation switch (non-zero: a saturation card follows)")}));
+       num(8, "", "saturation switch (non-zero: a saturation card follows)", "", R::Switch)}));
   s.push_back(
       card('L', K::BeltSaturation, "", "belts.{}", kBelts,
            "the belt segment's saturation card (when L field 8 is non-zero)",
            {num(1, "saturation_force", "maximum force Fmax, lb", "lb", R::NonNegative),
             num(2, "unloading_slope", "unloading slope D, lb/in", "lb/in", R::NonNegative)}));
-  s.push_back(card(
-      'M', K::Standard, "", "belts.{}", kBelts,
-      "a belt segment's load-deflection law, slack, use and injury tolerance",
-      {id(1, "belt segment index (1-4)"), num(2, "k1", "linear spring coefficient, lb/in", "lb/in"),
-       num(3, "k2", "quadratic spring coefficient, lb/in^2", "lb/in^2"),
-       num(4, "k3", "cubic spring coefficient, lb/in^3", "lb/in^3"),
-       num(5, "damping", "linear damping coefficient, lb s/in", "lb s/in", R::NonNegative),
-       num(6, "slack", "slack at t=0, in (negative preloads)", "in"),
-       whole(7, "unused", "unused switch (0 used, non-zero not used)", 0, 1, "false=0|true=1"),
-       num(8, "injury_tolerance", "injury tolerance, lb", "lb", R::NonNegative)}));
+  s.push_back(
+      card('M', K::Standard, "", "belts.{}", kBelts,
+           "a belt segment's load-deflection law, slack, use and injury tolerance",
+           {id(1, "belt segment index (1-4)", 1, kBeltSegments, kBeltLimit),
+            num(2, "k1", "linear spring coefficient, lb/in", "lb/in"),
+            num(3, "k2", "quadratic spring coefficient, lb/in^2", "lb/in^2"),
+            num(4, "k3", "cubic spring coefficient, lb/in^3", "lb/in^3"),
+            num(5, "damping", "linear damping coefficient, lb s/in", "lb s/in", R::NonNegative),
+            num(6, "slack", "slack at t=0, in (negative preloads)", "in"),
+            read_by(R::Switch, 7, "unused", "unused switch (0 used, non-zero not used)",
+                    "false=0|true=1"),
+            num(8, "injury_tolerance", "injury tolerance, lb", "lb", R::NonNegative)}));
   // N: tables 1-3 linear (g), 4-6 angular (deg/s^2); points as [time, value].
   for (const char* variant : {"linear", "angular"}) {
     const bool linear = variant[0] == 'l';
     s.push_back(card('N', K::Standard, variant, "vehicle.pulses.{}", kPulses,
                      linear ? "one point of a linear vehicle acceleration pulse (tables 1-3)"
                             : "one point of an angular vehicle acceleration pulse (tables 4-6)",
-                     {id(1, "acceleration table number (1-6)"),
+                     {id(1, "acceleration table number (1-6)", 1, 6,
+                         "tables 1-6 are the vehicle's pulses, 7 its debug words"),
                       num(2, "points[#][0]", "time, s", "s", R::NonNegative),
                       num(3, "points[#][1]", "acceleration, g (tables 1-3) or deg/s^2 (tables 4-6)",
                           linear ? "g" : "deg/s^2")}));
   }
   s.push_back(card('O', K::Standard, "pulse", "vehicle.pulses.{}", kPulses,
                    "deletes the points of a pulse in a closed time range (later decks)",
-                   {id(1, "table number (1-6 acceleration, 7 debug words)"),
+                   {id(1, "table number (1-6 acceleration, 7 debug words)", 1, 7,
+                       "the 1971 model has seven tables"),
                     num(2, "delete[#][0]", "lowest time to delete, s", "s"),
                     num(3, "delete[#][1]", "highest time to delete, s", "s")}));
   s.push_back(card('O', K::Standard, "debug", "output.debug", "",
                    "deletes debug words in a closed time range (O card, table 7)",
-                   {id(1, "table number (1-6 acceleration, 7 debug words)"),
+                   {id(1, "table number (1-6 acceleration, 7 debug words)", 1, 7,
+                       "the 1971 model has seven tables"),
                     num(2, "delete[#][0]", "lowest time to delete, s", "s"),
                     num(3, "delete[#][1]", "highest time to delete, s", "s")}));
   s.push_back(
@@ -313,35 +355,36 @@ std::vector<CardSpec> make_specs() {
                      "relative weights of the twelve generalized coordinates (S weights card)",
                      std::move(f)));
   }
-  s.push_back(card(
-      'T', K::Standard, "", "", "", "run length, gravity and print switches (T card)",
-      {num(1, "run.duration", "length of simulation T_max, s", "s", R::Positive),
-       [] {
-         // A value with its unit, or "standard" (negative on the card: 32.2 ft/s^2).
-         FieldSpec g =
-             num(2, "run.gravity", "gravity, ft/s^2 (negative: 32.2)", "ft/s^2", R::Any, -1.0);
-         g.choices = "standard=-1";
-         return g;
-       }(),
-       whole(3, "output.list_input", "input listing switch (0 listed)", 0, 1, "true=0|false=1"),
-       whole(4, "output.summary_inhibition", "summary inhibition level (0-3)", 0, 3, ""),
-       whole(5, "initial.frame",
-             "initial conditions switch (0 inertial, non-zero relative to the vehicle)", 0, 1,
-             "inertial=0|vehicle=1"),
-       whole(6, "output.energy", "kinetic energy switch (non-zero printed)", 0, 1,
-             "false=0|true=1")}));
+  s.push_back(
+      card('T', K::Standard, "", "", "", "run length, gravity and print switches (T card)",
+           {num(1, "run.duration", "length of simulation T_max, s", "s", R::Positive),
+            [] {
+              // A value with its unit, or "standard" (negative on the card: 32.2 ft/s^2).
+              FieldSpec g =
+                  num(2, "run.gravity", "gravity, ft/s^2 (negative: 32.2)", "ft/s^2", R::Any, -1.0);
+              g.choices = "standard=-1";
+              return g;
+            }(),
+            read_by(R::Switch, 3, "output.list_input", "input listing switch (0 listed)",
+                    "true=0|false=1"),
+            whole(4, "output.summary_inhibition", "summary inhibition level (0-3)", 0, 3, ""),
+            read_by(R::Switch, 5, "initial.frame",
+                    "initial conditions switch (0 inertial, non-zero relative to the vehicle)",
+                    "inertial=0|vehicle=1"),
+            read_by(R::Switch, 6, "output.energy", "kinetic energy switch (non-zero printed)",
+                    "false=0|true=1")}));
   s.push_back(
       card('W', K::Standard, "", "contact_pairs[#]", "",
            "an ellipsoid-contact pair whose interaction is inhibited or not printed (W card)",
-           {ref(1, "ellipsoid", "ellipsoid number", "ellipsoids"),
-            ref(2, "contact", "contact number", "contacts"),
-            whole(3, "interaction",
-                  "inhibition switch (negative no interaction, 0 remove, positive no printing)", -1,
-                  1, "none=-1|default=0|unprinted=1", -1)}));
+           {ref(1, "ellipsoid", "ellipsoid number", "ellipsoids", 1),
+            ref(2, "contact", "contact number", "contacts", 1),
+            read_by(R::Sign, 3, "interaction",
+                    "inhibition switch (negative no interaction, 0 remove, positive no printing)",
+                    "none=-1|default=0|unprinted=1", -1)}));
   s.push_back(card(
       'X', K::Standard, "0", "injury.tolerances", "",
       "injury tolerances (X card form 0); 0 takes the report's default",
-      {derived(1, "tolerance specification index (0, 1 or 2)"),
+      {id(1, "tolerance specification index (0, 1 or 2)", 0, 2, "the X card has three forms"),
        num(2, "severity_index", "severity index limit", "", R::NonNegative),
        num(3, "pitch_concussion", "pitch concussion limit, rad/s^2", "rad/s^2", R::NonNegative),
        num(4, "head_side_acceleration", "head side acceleration limit, g", "g", R::NonNegative),
@@ -350,26 +393,34 @@ std::vector<CardSpec> make_specs() {
        num(7, "chest_ap_acceleration", "forward chest acceleration limit, g", "g", R::NonNegative),
        num(8, "chest_si_acceleration", "chest superior-inferior acceleration limit, g", "g",
            R::NonNegative)}));
-  s.push_back(card(
-      'X', K::Standard, "1", "injury.joint_limits", "",
-      "lower joint angle limits (X card form 1); 0 takes the report's default",
-      {derived(1, "tolerance specification index (0, 1 or 2)"),
-       num(2, "lower.neck[0]", "neck yaw lower limit, deg", "deg"),
-       num(3, "lower.neck[1]", "neck pitch lower limit, deg", "deg"),
-       num(4, "lower.neck[2]", "neck roll lower limit, deg", "deg"),
-       num(5, "lower.hip[0]", "hip yaw lower limit, deg", "deg"),
-       num(6, "lower.hip[1]", "hip pitch lower limit, deg", "deg"),
-       num(7, "lower.hip[2]", "hip roll lower limit, deg", "deg"),
-       whole(8, "flexible_torso", "torso switch (0 stiff, 1 flexible)", 0, 1, "false=0|true=1")}));
-  s.push_back(card('X', K::Standard, "2", "injury.joint_limits", "",
-                   "upper joint angle limits (X card form 2); 0 takes the report's default",
-                   {derived(1, "tolerance specification index (0, 1 or 2)"),
-                    num(2, "upper.neck[0]", "neck yaw upper limit, deg", "deg"),
-                    num(3, "upper.neck[1]", "neck pitch upper limit, deg", "deg"),
-                    num(4, "upper.neck[2]", "neck roll upper limit, deg", "deg"),
-                    num(5, "upper.hip[0]", "hip yaw upper limit, deg", "deg"),
-                    num(6, "upper.hip[1]", "hip pitch upper limit, deg", "deg"),
-                    num(7, "upper.hip[2]", "hip roll upper limit, deg", "deg")}));
+  {
+    // What a zero or blank field of form 0 stands for (Table 7).
+    const double defaults[7] = {1000, 2000, 46, 1800, 1500, 45, 25};
+    for (FieldSpec& f : s.back().fields)
+      if (f.number >= 2) f.zero_takes = defaults[f.number - 2];
+  }
+  s.push_back(
+      card('X', K::Standard, "1", "injury.joint_limits", "",
+           "lower joint angle limits (X card form 1); 0 takes the report's default",
+           {id(1, "tolerance specification index (0, 1 or 2)", 0, 2, "the X card has three forms"),
+            num(2, "lower.neck[0]", "neck yaw lower limit, deg", "deg"),
+            num(3, "lower.neck[1]", "neck pitch lower limit, deg", "deg"),
+            num(4, "lower.neck[2]", "neck roll lower limit, deg", "deg"),
+            num(5, "lower.hip[0]", "hip yaw lower limit, deg", "deg"),
+            num(6, "lower.hip[1]", "hip pitch lower limit, deg", "deg"),
+            num(7, "lower.hip[2]", "hip roll lower limit, deg", "deg"),
+            read_by(R::Switch, 8, "flexible_torso", "torso switch (0 stiff, 1 flexible)",
+                    "false=0|true=1")}));
+  s.push_back(
+      card('X', K::Standard, "2", "injury.joint_limits", "",
+           "upper joint angle limits (X card form 2); 0 takes the report's default",
+           {id(1, "tolerance specification index (0, 1 or 2)", 0, 2, "the X card has three forms"),
+            num(2, "upper.neck[0]", "neck yaw upper limit, deg", "deg"),
+            num(3, "upper.neck[1]", "neck pitch upper limit, deg", "deg"),
+            num(4, "upper.neck[2]", "neck roll upper limit, deg", "deg"),
+            num(5, "upper.hip[0]", "hip yaw upper limit, deg", "deg"),
+            num(6, "upper.hip[1]", "hip pitch upper limit, deg", "deg"),
+            num(7, "upper.hip[2]", "hip roll upper limit, deg", "deg")}));
   s.push_back(
       card('Y', K::Standard, "", "injury", "", "probabilities of three events (Y card)",
            {num(1, "events[0].probability", "probability of event one", "", R::Probability),
@@ -400,6 +451,11 @@ const CardSpec* card_spec(char letter, CardKind kind, const std::string& variant
     if (c.letter == letter && c.kind == kind && (variant.empty() || variant == c.variant))
       return &c;
   return nullptr;
+}
+
+const CardSpec* card_spec(const CardRecord& c) {
+  if (c.kind == CardKind::Illegal) return nullptr;
+  return card_spec(c.letter, c.kind, card_variant(c));
 }
 
 std::string card_variant(const CardRecord& c) {
@@ -449,6 +505,86 @@ std::vector<std::pair<std::string, double>> field_choices(const FieldSpec& f) {
     start = end + 1;
   }
   return out;
+}
+
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+std::string with_note(const std::string& text, const FieldSpec& f) {
+  return *f.note ? text + " (" + f.note + ")" : text;
+}
+
+}  // namespace
+
+bool in_range(const FieldSpec& f, double v) {
+  switch (f.range) {
+    case R::NonNegative:
+      return v >= 0;
+    case R::Positive:
+      return v > 0;
+    case R::Whole:
+    case R::Identifier:
+      return v == std::floor(v) && v >= f.lo && v <= f.hi;
+    case R::Probability:
+      return v >= 0 && v <= 1;
+    case R::AboveAtMost:
+      return v > f.lo && v <= f.hi;
+    case R::NonZero:
+      return v != 0;
+    default:
+      return true;
+  }
+}
+
+std::string range_expected(const FieldSpec& f) {
+  switch (f.range) {
+    case R::NonNegative:
+      return with_note("must not be negative", f);
+    case R::Positive:
+      return with_note("must be positive", f);
+    case R::Whole:
+    case R::Identifier:
+      return with_note("expected a whole number " + number_text(f.lo) + "-" + number_text(f.hi), f);
+    case R::Probability:
+      return with_note("must be in the range 0 to 1", f);
+    case R::AboveAtMost:
+      return with_note("must be above " + number_text(f.lo) + " and at most " + number_text(f.hi),
+                       f);
+    case R::NonZero:
+      return with_note("expected a negative or a positive number", f);
+    default:
+      return "";
+  }
+}
+
+std::string range_message(const FieldSpec& f, const std::string& found) {
+  return range_expected(f) + ", found " + found;
+}
+
+std::string range_symbols(const FieldSpec& f) {
+  switch (f.range) {
+    case R::NonNegative:
+      return ">= 0";
+    case R::Positive:
+      return "> 0";
+    case R::Whole:
+    case R::Identifier:
+      return "whole, " + number_text(f.lo) + " to " + number_text(f.hi);
+    case R::Probability:
+      return "0 to 1";
+    case R::AboveAtMost:
+      return "> " + number_text(f.lo) + " and <= " + number_text(f.hi);
+    case R::NonZero:
+      return "not 0";
+    default:
+      return "";
+  }
 }
 
 }  // namespace hsri3d

@@ -1,29 +1,20 @@
-// Scenario -> card records (YAML -> cards). Every value is looked up by the key the table of
-// card fields (deck/fields.h) gives it, converted to the unit of its card field and written into
-// the field's columns; the records keep the file:line:column and key path of every value, so
-// that the deck compiler's checks speak of the scenario. A later run's card takes the values
-// its run does not give from the card of the run before (a run says only what it changes).
+// Scenario -> card records (YAML -> cards): values, fields and card records, one deck (a run)
+// and the whole file, the check of every key (reader.h lists the parts).
 
-#include <yaml-cpp/yaml.h>
+#include "hsri3d/scenario/reader.h"
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <set>
 
-#include "hsri3d/deck/fields.h"
-#include "hsri3d/scenario/deck_format.h"
 #include "hsri3d/scenario/naming.h"
 #include "hsri3d/scenario/scenario.h"
 #include "hsri3d/scenario/schema_keys.h"
-#include "hsri3d/scenario/tree.h"
 #include "hsri3d/scenario/units.h"
 
-namespace hsri3d {
+namespace hsri3d::scenario {
 
 namespace {
-
-using scenario::did_you_mean;
 
 // One step of a key path: a map key, or a list index as "[n]".
 std::vector<std::string> split_key(const std::string& key) {
@@ -44,13 +35,14 @@ std::vector<std::string> split_key(const std::string& key) {
   return out;
 }
 
+}  // namespace
+
 std::string join_path(const std::string& a, const std::string& b) {
   if (a.empty()) return b;
   if (b.empty()) return a;
   return b[0] == '[' ? a + b : a + "." + b;
 }
 
-// Looks a relative key up under `node`; an undefined node when absent.
 YAML::Node lookup(const YAML::Node& node, const std::string& key) {
   YAML::Node cur = node;
   for (const std::string& s : split_key(key)) {
@@ -71,94 +63,36 @@ YAML::Node lookup(const YAML::Node& node, const std::string& key) {
 
 bool present(const YAML::Node& n) { return n && n.IsDefined() && !n.IsNull(); }
 
-class Reader {
- public:
-  Reader(std::string name, DiagnosticList& diagnostics)
-      : name_(std::move(name)), diagnostics_(diagnostics) {}
+void Reader::error(const YAML::Node& n, const std::string& key, const std::string& message,
+                   const std::string& meaning) {
+  DeckDiagnostic d;
+  d.where = n ? at(n) : SourceLocation{name_, 0, 0, 0};
+  d.key = key.empty() ? "(top)" : key;
+  d.field_meaning = meaning;
+  d.message = message;
+  diagnostics_.add(std::move(d));
+}
 
-  std::vector<CardRecord> read(const YAML::Node& root);
+std::vector<Reader::Named> Reader::named(const YAML::Node& d, const std::string& prefix,
+                                         const std::string& key) const {
+  std::vector<Named> out;
+  const YAML::Node map = d[key];
+  if (!present(map) || !map.IsMap()) return out;  // not a map: check_keys says so
+  for (auto it = map.begin(); it != map.end(); ++it)
+    out.push_back(Named{it->first.Scalar(), it->first, it->second,
+                        join_path(prefix, key + "." + it->first.Scalar())});
+  return out;
+}
 
- private:
-  struct Place {
-    std::string key;
-    SourceLocation at;
-  };
-  struct Fields {
-    std::vector<std::pair<int, std::string>> text;  // field number -> columns
-    std::map<int, Place> where;
-    bool any = false;  // a key of the card was given
-  };
-
-  SourceLocation at(const YAML::Node& n) const {
-    const YAML::Mark m = n.Mark();
-    return SourceLocation{name_, m.line + 1, m.column + 1, m.column + 1};
-  }
-  void error(const YAML::Node& n, const std::string& key, const std::string& message,
-             const std::string& meaning = "") {
-    DeckDiagnostic d;
-    d.where = n ? at(n) : SourceLocation{name_, 0, 0, 0};
-    d.key = key.empty() ? "(top)" : key;
-    d.field_meaning = meaning;
-    d.message = message;
-    diagnostics_.add(std::move(d));
-  }
-
-  void check_keys(const YAML::Node& node, const std::string& path,
-                  const std::vector<std::string>& patterns);
-  void deck(const YAML::Node& d, const std::string& prefix, bool first);
-
-  // The deck value of a field from its node: nullopt (reported) when it is not one.
-  std::optional<double> number(const FieldSpec& f, const YAML::Node& n, const std::string& key);
-  std::optional<double> reference(const FieldSpec& f, const YAML::Node& n, const std::string& key);
-  // Fills the fields of `spec` from `object` (absent keys from the last card of `identity`).
-  Fields fields(const CardSpec& spec, const YAML::Node& object, const std::string& path,
-                const std::string& identity);
-  CardRecord make(CardKind kind, char letter, Fields f, const YAML::Node& node,
-                  const std::string& path);
-  int width(CardKind kind, int field) const;
-  // The 1-based index of a report's name (torso, head, legs ...), 0 (reported) for another.
-  int model_index(const YAML::Node& key_node, const std::string& path, const char* names,
-                  const std::string& what);
-  std::string field_text(CardKind kind, int field, double v) const {
-    return format_field_for(kind, field, v);
-  }
-  std::string format_field_for(CardKind kind, int field, double v) const {
-    return scenario::format_field(v, width(kind, field));
-  }
-  int number_of(std::map<std::string, int>& names, const std::string& kind, const std::string& key,
-                const YAML::Node& object, const std::string& path, int limit);
-
-  void segments(const YAML::Node& d, const std::string& prefix, bool first);
-  void ellipsoids(const YAML::Node& d, const std::string& prefix);
-  void joints(const YAML::Node& d, const std::string& prefix);
-  void simple(char letter, const std::string& variant, const YAML::Node& d,
-              const std::string& prefix, const std::string& name = "", int id = 0);
-  void contacts(const YAML::Node& d, const std::string& prefix);
-  void designations(const YAML::Node& d, const std::string& prefix);
-  void belts(const YAML::Node& d, const std::string& prefix);
-  void pulses(const YAML::Node& d, const std::string& prefix);
-  void debug(const YAML::Node& d, const std::string& prefix);
-  void pairs(const YAML::Node& d, const std::string& prefix);
-
-  std::string name_;
-  DiagnosticList& diagnostics_;
-  std::vector<CardRecord> cards_;
-  std::map<std::string, std::map<int, std::string>> last_;  // identity -> field -> columns
-  std::map<std::string, int> ellipsoid_numbers_, contact_numbers_;
-  std::map<std::string, std::string> a_variant_;
-};
-
-int Reader::model_index(const YAML::Node& key_node, const std::string& path, const char* names,
-                        const std::string& what) {
-  const std::string key = key_node.Scalar();
+int Reader::model_index(const Named& entry, const char* names, const std::string& what) {
   std::vector<std::string> all;
   for (int i = 1; !spec_name(names, i).empty(); ++i) {
     all.push_back(spec_name(names, i));
-    if (all.back() == key) return i;
+    if (all.back() == entry.name) return i;
   }
-  const std::string near = did_you_mean(key, all);
-  error(key_node, path,
-        "the 1971 model has " + what + "; found \"" + key + "\"" +
+  const std::string near = did_you_mean(entry.name, all);
+  error(entry.key, entry.path,
+        "the 1971 model has " + what + "; found \"" + entry.name + "\"" +
             (near.empty() ? "" : " (did you mean " + near + "?)"));
   return 0;
 }
@@ -274,11 +208,7 @@ Reader::Fields Reader::fields(const CardSpec& spec, const YAML::Node& object,
                   f.meaning);
         }
       } else if (auto v = *f.refers_to ? reference(f, n, key) : number(f, n, key)) {
-        if (f.range == FieldRange::Whole && !*f.choices && *v != std::floor(*v))
-          error(n, key, "expected a whole number, found " + n.Scalar(), f.meaning);
-        if (f.range == FieldRange::Probability && (*v < 0 || *v > 1))
-          error(n, key, "a probability must be in the range 0 to 1, found " + n.Scalar(),
-                f.meaning);
+        // The range is the deck compiler's check (deck/fields.h), made at this key.
         text = field_text(spec.kind, f.number, *v);
       }
     } else if (auto it = last.find(id); it != last.end()) {
@@ -311,354 +241,28 @@ CardRecord Reader::make(CardKind kind, char letter, Fields f, const YAML::Node& 
 }
 
 int Reader::number_of(std::map<std::string, int>& names, const std::string& kind,
-                      const std::string& key, const YAML::Node& object, const std::string& path,
-                      int limit) {
-  const YAML::Node n = lookup(object, "number");
+                      const Named& entry) {
+  const YAML::Node n = lookup(entry.value, "number");
   if (present(n)) {
     FieldSpec f;
-    f.meaning = "";
-    if (auto v = number(f, n, path + ".number")) {
+    if (auto v = number(f, n, entry.path + ".number")) {
       if (*v != std::floor(*v) || *v < 1) {
-        error(n, path + ".number", "expected a whole number from 1, found " + n.Scalar());
+        error(n, entry.path + ".number", "expected a whole number from 1, found " + n.Scalar());
         return 0;
       }
-      names[key] = static_cast<int>(*v);
-      return names[key];
+      return names[entry.name] = static_cast<int>(*v);
     }
     return 0;
   }
-  if (auto it = names.find(key); it != names.end()) return it->second;
-  if (int k = scenario::number_in_name(kind, key)) return names[key] = k;
-  // The lowest number no other name holds; past the 1971 model's limit the compiler says so.
+  if (auto it = names.find(entry.name); it != names.end()) return it->second;
+  if (int k = scenario::number_in_name(kind, entry.name)) return names[entry.name] = k;
+  // The lowest number no other name holds; past the 1971 model's limit the compiler says so
+  // (the format has no limit of its own).
   std::set<int> used;
   for (const auto& [name, number] : names) used.insert(number);
   int k = 1;
   while (used.count(k)) ++k;
-  (void)limit;
-  return names[key] = k;
-}
-
-void Reader::segments(const YAML::Node& d, const std::string& prefix, bool first) {
-  const YAML::Node segs = d["segments"];
-  if (!present(segs)) return;
-  for (auto it = segs.begin(); it != segs.end(); ++it) {
-    const std::string key = it->first.Scalar();
-    const std::string path = join_path(prefix, "segments." + key);
-    const int index =
-        model_index(it->first, path, "torso|head|legs", "three segments, torso, head and legs");
-    if (index == 0) continue;
-    const YAML::Node seg = it->second;
-    // The three-segment model joins the head (neck) and the legs (hip) to the torso.
-    const YAML::Node parent = lookup(seg, "parent"), joint = lookup(seg, "joint");
-    const std::string want_joint = index == 2 ? "neck" : "hip";
-    if (present(parent) && (index == 1 || parent.Scalar() != "torso"))
-      error(parent, path + ".parent",
-            index == 1 ? "the 1971 model's torso is its root segment and has no parent"
-                       : "the 1971 model joins the " + key + " to the torso, found \"" +
-                             parent.Scalar() + "\"");
-    if (present(joint) && (index == 1 || joint.Scalar() != want_joint))
-      error(joint, path + ".joint",
-            index == 1 ? "the 1971 model's torso is its root segment and has no joint"
-                       : "the 1971 model joins the " + key + " to the torso by the " + want_joint +
-                             ", found \"" + joint.Scalar() + "\"");
-    const bool dims = present(lookup(seg, "dimensions"));
-    const bool inertia = present(lookup(seg, "inertia"));
-    if (dims && inertia)
-      error(seg, path, "give the moments of inertia or the body dimensions of a segment, not both");
-    std::string variant = dims ? "dimensions" : inertia ? "inertia" : "";
-    if (variant.empty()) variant = a_variant_.count(key) ? a_variant_[key] : "inertia";
-    a_variant_[key] = variant;
-    const CardSpec& spec = *card_spec('A', CardKind::Standard, variant);
-    Fields f = fields(spec, seg, path, "A" + key + variant);
-    if (!f.any && !first && !present(parent) && !present(joint)) continue;
-    f.text.emplace_back(
-        1, field_text(CardKind::Standard, 1, variant == "dimensions" ? -index : index));
-    cards_.push_back(make(CardKind::Standard, 'A', f, seg, path));
-  }
-}
-
-void Reader::ellipsoids(const YAML::Node& d, const std::string& prefix) {
-  const YAML::Node list = d["ellipsoids"];
-  if (!present(list)) return;
-  for (auto it = list.begin(); it != list.end(); ++it) {
-    const std::string key = it->first.Scalar();
-    const std::string path = join_path(prefix, "ellipsoids." + key);
-    const YAML::Node e = it->second;
-    const int n = number_of(ellipsoid_numbers_, "ellipsoid", key, e, path, kMaxEllipsoids);
-    if (n == 0) continue;
-    const std::string identity = "B" + std::to_string(n);
-    last_.erase(identity);  // an ellipsoid card is always given whole
-    Fields f = fields(*card_spec('B', CardKind::Standard), e, path, identity);
-    const YAML::Node restored = lookup(e, "restored");
-    if (present(restored) && restored.Scalar() == "true") {
-      f.text.erase(
-          std::remove_if(f.text.begin(), f.text.end(), [](const auto& p) { return p.first >= 6; }),
-          f.text.end());
-    }
-    f.text.emplace_back(1, field_text(CardKind::Standard, 1, n));
-    CardRecord b = make(CardKind::Standard, 'B', f, e, path);
-    Fields name = fields(*card_spec('B', CardKind::EllipsoidName), e, path, identity + "n");
-    if (name.text.empty()) name.text.emplace_back(1, scenario::label_for_key(key));
-    b.special.push_back(make(CardKind::EllipsoidName, 'B', name, e, path));
-    cards_.push_back(std::move(b));
-  }
-}
-
-void Reader::joints(const YAML::Node& d, const std::string& prefix) {
-  const YAML::Node js = d["joints"];
-  if (!present(js)) return;
-  for (auto it = js.begin(); it != js.end(); ++it) {
-    const std::string key = it->first.Scalar();
-    const std::string path = join_path(prefix, "joints." + key);
-    const int index = model_index(it->first, path, "neck|hip", "two joints, neck and hip");
-    if (index == 0) continue;
-    const YAML::Node j = it->second;
-    const YAML::Node parent = lookup(j, "parent"), child = lookup(j, "child");
-    const std::string want_child = index == 1 ? "head" : "legs";
-    if (present(parent) && parent.Scalar() != "torso")
-      error(parent, path + ".parent",
-            "the 1971 model's " + key + " joins the torso to the " + want_child + ", found \"" +
-                parent.Scalar() + "\"");
-    if (present(child) && child.Scalar() != want_child)
-      error(child, path + ".child",
-            "the 1971 model's " + key + " joins the torso to the " + want_child + ", found \"" +
-                child.Scalar() + "\"");
-    for (char letter : {'C', 'D'}) {
-      const std::string identity = std::string(1, letter) + key;
-      Fields f = fields(*card_spec(letter, CardKind::Standard), j, path, identity);
-      if (!f.any) continue;
-      f.text.emplace_back(1, field_text(CardKind::Standard, 1, index));
-      cards_.push_back(make(CardKind::Standard, letter, f, j, path));
-    }
-  }
-}
-
-// A card whose object is a fixed path (E-I, R, S, T, U, X, Y and the belts' L and M).
-void Reader::simple(char letter, const std::string& variant, const YAML::Node& d,
-                    const std::string& prefix, const std::string& name, int id) {
-  const CardSpec& spec = *card_spec(letter, CardKind::Standard, variant);
-  const std::string object = scenario::substitute(spec.object, name, 0);
-  const YAML::Node node = object.empty() ? d : lookup(d, object);
-  const std::string path = join_path(prefix, object);
-  const std::string identity = std::string(1, letter) + variant + object;
-  Fields f = fields(spec, node, path, identity);
-  std::vector<CardRecord> specials;
-  bool special_given = false;
-  for (const CardSpec& s : card_specs()) {
-    if (s.letter != letter || s.kind == CardKind::Standard) continue;
-    Fields sf = fields(s, node, path, identity);
-    special_given = special_given || sf.any;
-    if (letter == 'L') {
-      // The saturation card follows only when given (now or by an earlier run).
-      if (sf.text.empty() || (!sf.any && !last_[identity].count(1000))) continue;
-      last_[identity][1000] = "1";
-      f.text.emplace_back(8, field_text(CardKind::Standard, 8, 1));
-    }
-    specials.push_back(make(s.kind, letter, sf, node, path));
-  }
-  if (!f.any && !special_given) return;
-  if (id != 0) f.text.emplace_back(1, field_text(CardKind::Standard, 1, id));
-  if (letter == 'X') f.text.emplace_back(1, field_text(CardKind::Standard, 1, variant[0] - '0'));
-  CardRecord c = make(CardKind::Standard, letter, f, node ? node : d, path);
-  c.special = std::move(specials);
-  cards_.push_back(std::move(c));
-}
-
-void Reader::contacts(const YAML::Node& d, const std::string& prefix) {
-  const YAML::Node list = d["contacts"];
-  if (!present(list)) return;
-  const CardSpec& point = *card_spec('J', CardKind::ContactTimePoint);
-  for (auto it = list.begin(); it != list.end(); ++it) {
-    const std::string key = it->first.Scalar();
-    const std::string path = join_path(prefix, "contacts." + key);
-    const YAML::Node c = it->second;
-    const int n = number_of(contact_numbers_, "contact", key, c, path, kMaxContacts);
-    if (n == 0) continue;
-    const std::string identity = "J" + std::to_string(n);
-    last_.erase(identity);
-    const bool removed = present(lookup(c, "removed")) && lookup(c, "removed").Scalar() == "true";
-    const bool restored =
-        present(lookup(c, "restored")) && lookup(c, "restored").Scalar() == "true";
-    Fields f;
-    Fields name;
-    std::vector<CardRecord> points;
-    if (!removed && !restored) {
-      f = fields(*card_spec('J', CardKind::Standard), c, path, identity);
-      name = fields(*card_spec('J', CardKind::ContactName), c, path, identity);
-      const YAML::Node corners = lookup(c, "corners");
-      if (present(corners) && corners.IsSequence()) {
-        for (std::size_t i = 0; i < corners.size(); ++i) {
-          const std::string p = path + ".corners[" + std::to_string(i) + "]";
-          last_.erase(identity + "t");
-          points.push_back(make(CardKind::ContactTimePoint, 'J',
-                                fields(point, corners[i], p, identity + "t"), corners[i], p));
-        }
-      } else {
-        error(present(corners) ? corners : it->first, path + ".corners",
-              "expected a list of time points (time, middle, second, third corners)");
-      }
-    } else {
-      // Removing (0 time points) or reinstating (elastic constants all zero) as it was.
-      name.text.emplace_back(2, ".5");
-      if (restored) points.push_back(make(CardKind::ContactTimePoint, 'J', Fields{}, c, path));
-      f.text.emplace_back(3, "-1.");
-    }
-    if (name.text.empty() || name.text.front().first != 1)
-      name.text.insert(name.text.begin(), {1, scenario::label_for_key(key)});
-    f.text.emplace_back(1, field_text(CardKind::Standard, 1, n));
-    f.text.emplace_back(2, field_text(CardKind::Standard, 2, static_cast<double>(points.size())));
-    CardRecord j = make(CardKind::Standard, 'J', f, c, path);
-    // The name card is read even when the contact is removed (0 time points).
-    j.special.push_back(make(CardKind::ContactName, 'J', name, c, path));
-    for (CardRecord& p : points) j.special.push_back(std::move(p));
-    cards_.push_back(std::move(j));
-  }
-}
-
-void Reader::designations(const YAML::Node& d, const std::string& prefix) {
-  const YAML::Node k = lookup(d, "injury.designations");
-  if (!present(k)) return;
-  const bool full = present(lookup(k, "seat_back"));
-  const CardSpec& spec = *card_spec('K', CardKind::Standard, full ? "full" : "forward");
-  const std::string path = join_path(prefix, "injury.designations");
-  last_.erase("K");
-  Fields f = fields(spec, k, path, "K");
-  if (!full)
-    for (const char* other : {"seat_cushion", "chest", "knee"})
-      if (present(lookup(k, other)))
-        error(lookup(k, other), path + "." + other,
-              "the K card gives the seat cushion, chest and knee only with the seat back "
-              "(seat_back)");
-  const YAML::Node forward = lookup(k, "forward_structure");
-  const int most = full ? 4 : 7;
-  if (present(forward) && forward.IsSequence() && static_cast<int>(forward.size()) > most)
-    error(forward, path + ".forward_structure",
-          "the K card holds at most " + std::to_string(most) + " forward structure contacts" +
-              (full ? " with a seat back" : "") + ", found " + std::to_string(forward.size()));
-  if (!full) f.text.emplace_back(1, "0.");
-  cards_.push_back(make(CardKind::Standard, 'K', f, k, path));
-}
-
-void Reader::belts(const YAML::Node& d, const std::string& prefix) {
-  const YAML::Node bs = d["belts"];
-  if (!present(bs)) return;
-  for (auto it = bs.begin(); it != bs.end(); ++it) {
-    const std::string key = it->first.Scalar();
-    const int index = model_index(it->first, join_path(prefix, "belts." + key),
-                                  "left_shoulder|right_shoulder|left_lap|right_lap",
-                                  "four belt segments, left_shoulder, right_shoulder, left_lap "
-                                  "and right_lap");
-    if (index == 0) continue;
-    simple('L', "", d, prefix, key, index);
-    simple('M', "", d, prefix, key, index);
-  }
-}
-
-void Reader::pulses(const YAML::Node& d, const std::string& prefix) {
-  const YAML::Node ps = lookup(d, "vehicle.pulses");
-  if (!present(ps)) return;
-  static const char* names[] = {"x", "y", "z", "yaw", "pitch", "roll"};
-  const CardSpec& o = *card_spec('O', CardKind::Standard, "pulse");
-  for (int n = 1; n <= 6; ++n) {
-    const YAML::Node p = lookup(ps, names[n - 1]);
-    if (!present(p)) continue;
-    const std::string path = join_path(prefix, std::string("vehicle.pulses.") + names[n - 1]);
-    const YAML::Node del = lookup(p, "delete");
-    if (present(del) && del.IsSequence())
-      for (std::size_t i = 0; i < del.size(); ++i) {
-        const std::string key = path + ".delete[" + std::to_string(i) + "]";
-        Fields f;
-        for (int k = 0; k < 2; ++k) {
-          const YAML::Node v = lookup(del[i], "[" + std::to_string(k) + "]");
-          if (!present(v)) {
-            error(del[i], key, "expected [lowest time, highest time]");
-            continue;
-          }
-          if (auto t = number(*o.field(2 + k), v, key + "[" + std::to_string(k) + "]")) {
-            f.text.emplace_back(2 + k, field_text(CardKind::Standard, 2 + k, *t));
-            f.where[2 + k] = Place{key + "[" + std::to_string(k) + "]", at(v)};
-          }
-        }
-        f.text.emplace_back(1, field_text(CardKind::Standard, 1, n));
-        cards_.push_back(make(CardKind::Standard, 'O', f, del[i], key));
-      }
-    const CardSpec& spec = *card_spec('N', CardKind::Standard, n <= 3 ? "linear" : "angular");
-    const YAML::Node points = lookup(p, "points");
-    if (present(points) && points.IsSequence())
-      for (std::size_t i = 0; i < points.size(); ++i) {
-        const std::string key = path + ".points[" + std::to_string(i) + "]";
-        if (!points[i].IsSequence() || points[i].size() != 2) {
-          error(points[i], key, "expected a point [time, value]", spec.field(3)->meaning);
-          continue;
-        }
-        Fields f;
-        for (int k = 0; k < 2; ++k) {
-          const std::string kk = key + "[" + std::to_string(k) + "]";
-          if (auto v = number(*spec.field(2 + k), points[i][k], kk)) {
-            f.text.emplace_back(2 + k, field_text(CardKind::Standard, 2 + k, *v));
-            f.where[2 + k] = Place{kk, at(points[i][k])};
-          }
-        }
-        f.text.emplace_back(1, field_text(CardKind::Standard, 1, n));
-        cards_.push_back(make(CardKind::Standard, 'N', f, points[i], key));
-      }
-  }
-  bool multiplier = false;
-  for (const char* name : names)
-    multiplier = multiplier || present(lookup(ps, std::string(name) + ".multiplier"));
-  if (multiplier) simple('U', "", d, prefix);
-}
-
-void Reader::debug(const YAML::Node& d, const std::string& prefix) {
-  const YAML::Node dbg = lookup(d, "output.debug");
-  if (!present(dbg)) return;
-  const std::string path = join_path(prefix, "output.debug");
-  const YAML::Node del = lookup(dbg, "delete");
-  const CardSpec& o = *card_spec('O', CardKind::Standard, "debug");
-  if (present(del) && del.IsSequence())
-    for (std::size_t i = 0; i < del.size(); ++i) {
-      const std::string key = path + ".delete[" + std::to_string(i) + "]";
-      Fields f;
-      for (int k = 0; k < 2; ++k) {
-        const YAML::Node v = lookup(del[i], "[" + std::to_string(k) + "]");
-        if (present(v))
-          if (auto t = number(*o.field(2 + k), v, key)) {
-            f.text.emplace_back(2 + k, field_text(CardKind::Standard, 2 + k, *t));
-            f.where[2 + k] = Place{key + "[" + std::to_string(k) + "]", at(v)};
-          }
-      }
-      f.text.emplace_back(1, "7.");
-      cards_.push_back(make(CardKind::Standard, 'O', f, del[i], key));
-    }
-  const YAML::Node words = lookup(dbg, "words");
-  if (!present(words) || !words.IsSequence()) return;
-  const CardSpec& spec = *card_spec('P', CardKind::DebugWord);
-  CardRecord p = make(CardKind::Standard, 'P', Fields{}, words, path + ".words");
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    const std::string key = path + ".words[" + std::to_string(i) + "]";
-    last_.erase("P");
-    p.special.push_back(
-        make(CardKind::DebugWord, 'P', fields(spec, words[i], key, "P"), words[i], key));
-  }
-  Fields end;
-  end.text.emplace_back(2, "-1.");
-  p.special.push_back(make(CardKind::DebugWord, 'P', end, words, path + ".words"));
-  cards_.push_back(std::move(p));
-}
-
-void Reader::pairs(const YAML::Node& d, const std::string& prefix) {
-  const YAML::Node list = d["contact_pairs"];
-  if (!present(list) || !list.IsSequence()) return;
-  const CardSpec& spec = *card_spec('W', CardKind::Standard);
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string path = join_path(prefix, "contact_pairs[" + std::to_string(i) + "]");
-    last_.erase("W");
-    Fields f = fields(spec, list[i], path, "W");
-    for (const char* need : {"ellipsoid", "contact"})
-      if (!present(lookup(list[i], need)))
-        error(list[i], path + "." + need, std::string("missing: the pair names its ") + need);
-    cards_.push_back(make(CardKind::Standard, 'W', f, list[i], path));
-  }
+  return names[entry.name] = k;
 }
 
 void Reader::deck(const YAML::Node& d, const std::string& prefix, bool first) {
@@ -774,7 +378,9 @@ void Reader::check_keys(const YAML::Node& node, const std::string& path,
   }
 }
 
-}  // namespace
+}  // namespace hsri3d::scenario
+
+namespace hsri3d {
 
 std::vector<CardRecord> cards_from_scenario(const std::string& text, const std::string& name,
                                             DiagnosticList& diagnostics) {
@@ -789,7 +395,7 @@ std::vector<CardRecord> cards_from_scenario(const std::string& text, const std::
     diagnostics.add(std::move(d));
     return {};
   }
-  Reader reader(name, diagnostics);
+  scenario::Reader reader(name, diagnostics);
   return reader.read(root);
 }
 

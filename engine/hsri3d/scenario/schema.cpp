@@ -87,6 +87,45 @@ std::vector<std::string> accepted_units(const std::string& card_units) {
   return out;
 }
 
+// The number of a value with a unit, as a regular expression that allows what the field's
+// range allows by its sign: no minus for values that must not be negative, and a digit other
+// than zero as well for values that must be positive.
+std::string signed_number_pattern(const FieldSpec* f) {
+  const FieldRange r = f ? f->range : FieldRange::Any;
+  if (r == FieldRange::Positive)
+    return "\\+?([0-9]*[1-9][0-9]*\\.?[0-9]*|[0-9]*\\.[0-9]*[1-9][0-9]*)";
+  if (r == FieldRange::NonNegative) return "\\+?([0-9]+\\.?[0-9]*|\\.[0-9]+)";
+  return "[-+]?([0-9]+\\.?[0-9]*|\\.[0-9]+)";
+}
+
+// The bounds of a plain number or whole number, as the table of card fields gives them.
+void add_bounds(Json& j, const FieldSpec* f) {
+  if (!f) return;
+  switch (f->range) {
+    case FieldRange::NonNegative:
+      j["minimum"] = 0;
+      break;
+    case FieldRange::Positive:
+      j["exclusiveMinimum"] = 0;
+      break;
+    case FieldRange::Probability:
+      j["minimum"] = 0;
+      j["maximum"] = 1;
+      break;
+    case FieldRange::AboveAtMost:
+      j["exclusiveMinimum"] = f->lo;
+      j["maximum"] = f->hi;
+      break;
+    case FieldRange::Whole:
+    case FieldRange::Identifier:
+      j["minimum"] = f->lo;
+      j["maximum"] = f->hi;
+      break;
+    default:
+      break;
+  }
+}
+
 Json leaf_schema(const KeyPattern& k) {
   Json j;
   if (!k.unit.empty()) {
@@ -94,16 +133,21 @@ Json leaf_schema(const KeyPattern& k) {
     for (const std::string& u : accepted_units(k.unit))
       alternatives += (alternatives.empty() ? "" : "|") + regex_escape(u);
     Json value = {{"type", "string"},
-                  {"pattern",
-                   "^[-+]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][-+]?[0-9]+)? (" + alternatives + ")$"}};
+                  {"pattern", "^" + signed_number_pattern(k.spec) + "([eE][-+]?[0-9]+)? (" +
+                                  alternatives + ")$"}};
     if (k.choices.empty())
       j = value;
     else
       j["anyOf"] = Json::array({value, {{"enum", split_bar(k.choices)}}});
   } else if (k.kind == "number") {
     j["type"] = "number";
+    add_bounds(j, k.spec);
   } else if (k.kind == "integer") {
     j["type"] = "integer";
+    if (k.spec)
+      add_bounds(j, k.spec);
+    else
+      j["minimum"] = 1;  // a card number (ellipsoids.*.number): the compiler checks the limit
   } else if (k.kind == "flag" || k.choices == "false|true" || k.choices == "true|false") {
     j["type"] = "boolean";
   } else if (k.kind == "choice") {
@@ -215,8 +259,8 @@ nlohmann::ordered_json scenario_schema() {
 
 std::string scenario_keys_markdown() {
   std::string out =
-      "| key | meaning | unit on the card (units accepted) | card field |\n"
-      "|---|---|---|---|\n";
+      "| key | meaning | unit on the card (units accepted) | range | card field |\n"
+      "|---|---|---|---|---|\n";
   for (const KeyPattern& k : scenario::deck_key_patterns()) {
     std::string unit;
     if (!k.unit.empty()) {
@@ -237,8 +281,10 @@ std::string scenario_keys_markdown() {
     std::string meaning = k.meaning;
     for (auto& c : meaning)
       if (c == '|') c = '/';
+    std::string range = k.spec ? range_symbols(*k.spec) : "";
+    if (k.spec && !range.empty() && *k.spec->note) range += " (" + std::string(k.spec->note) + ")";
     out +=
-        "| `" + k.pattern + "` | " + meaning + " | " + unit + " | " +
+        "| `" + k.pattern + "` | " + meaning + " | " + unit + " | " + range + " | " +
         (k.card != ' ' ? std::string(1, k.card) + (k.field > 0 ? " " + std::to_string(k.field) : "")
                        : "") +
         " |\n";

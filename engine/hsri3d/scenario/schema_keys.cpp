@@ -38,12 +38,16 @@ std::vector<KeyPattern> make_patterns() {
       out.push_back(std::move(p));
       return;
     }
-    for (KeyPattern& q : out)
-      if (q.pattern == p.pattern && !p.unit.empty() &&
-          ("|" + q.unit + "|").find("|" + p.unit + "|") == std::string::npos) {
+    for (KeyPattern& q : out) {
+      if (q.pattern != p.pattern) continue;
+      if (!p.unit.empty() && ("|" + q.unit + "|").find("|" + p.unit + "|") == std::string::npos) {
         q.unit += "|" + p.unit;
         q.meaning += "; " + p.meaning;
       }
+      // Values of different ranges under one pattern (a point's time >= 0 and its value): the
+      // pattern states no range; the compiler checks each at its key.
+      if (q.spec && p.spec && q.spec->range != p.spec->range) q.spec = nullptr;
+    }
   };
   add({"title", "run title (V card)", "", "", "text", 'V', 1});
   add({"segments.*.parent", "the segment the joint joins it to (head and legs: torso)", "", "",
@@ -80,6 +84,7 @@ std::vector<KeyPattern> make_patterns() {
                                                 : "number";
       p.card = c.letter;
       p.field = f.number;
+      p.spec = &f;
       add(p);
     }
   }

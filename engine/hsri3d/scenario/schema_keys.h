@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "hsri3d/deck/fields.h"
+
 namespace hsri3d::scenario {
 
 struct KeyPattern {
@@ -18,6 +20,7 @@ struct KeyPattern {
   std::string kind;     // "number", "text", "choice", "name", "flag", "integer"
   char card = ' ';      // the card it fills (' ' structural)
   int field = 0;
+  const FieldSpec* spec = nullptr;  // the card field's entry in the table (its range), or none
 };
 
 // Every key of one deck (the top of a scenario and each run), in table order.
