@@ -55,15 +55,14 @@ TEST(DeckErrors, IndexOutOfRange) {
   EXPECT_EQ(all[0].where.line, 3);
   EXPECT_EQ(all[0].field, 1);
   EXPECT_NE(all[0].message.find(
-                "expected a whole number 1-3 (the 1971 model has three segments; negative when "
-                "fields 3-5 are body dimensions), found 4."),
+                "expected a whole number 1-3 (the 1971 model has three segments), found 4."),
             std::string::npos)
       << all[0].text();
   EXPECT_EQ(all[1].where.line, 89);
   EXPECT_NE(all[1].message.find("no A card for segment 3 (LEGS)"), std::string::npos);
   auto d = one_error(a045_with_line(16, card('C', {"3.", "600."})));
   EXPECT_NE(d.text().find("card C field 1 (joint index (1 neck, 2 hip)): expected a whole number "
-                          "1-2 (the 1971 model has two joints, neck and hip), found 3."),
+                          "1-2 (the 1971 model has two joints), found 3."),
             std::string::npos)
       << d.text();
   d = one_error(a045_with_line(24, card('I', {"0.", "0.", "90.", "0.", "0.", "0."})));

@@ -16,7 +16,7 @@ const char* const kBadMessages =
     "bad.yaml:8:41: error: segments.legs.inertia: expected a list of 3 values, found 2\n"
     "bad.yaml:9:45: error: segments.legs.upper_joint (distance from c.g. to upper joint, in): "
     "expected a length in in, m, mm, cm, ft, found \"11.75 kg\"\n"
-    "bad.yaml:10:3: error: segments.arm: the 1971 model has three segments, torso, head and legs; "
+    "bad.yaml:10:3: error: segments.arm: the 1971 model has three segments (torso, head, legs); "
     "found \"arm\"\n"
     "bad.yaml:13:5: warning: card L: belt segment 1 (LEFT SHOULDER) has an L card but no M card: "
     "its spring constants are zero\n"
@@ -80,6 +80,39 @@ TEST(ScenarioErrors, MissingUnitsWrongQuantitiesAndYamlSyntax) {
       << e;
 }
 
+// A scenario of a body the format can name but the 1971 model cannot compile: four segments,
+// a shoulder joint, five belt segments. The format has no such limits (the JSON Schema takes
+// any names); the 1971 model says what it has, at the key, with its line and column.
+TEST(ScenarioErrors, FourSegmentsAreTheModelsLimitNotTheFormats) {
+  const std::string text =
+      "hsri3d_scenario: 1\n"
+      "segments:\n"
+      "  torso: {mass: 0.234 lb s^2/in, inertia: [12.78 lb in s^2, 11.5 lb in s^2, 3.65 lb in "
+      "s^2]}\n"
+      "  head: {parent: torso, joint: neck, mass: 0.0408 lb s^2/in, inertia: [0.3672 lb in s^2, "
+      "0.442 lb in s^2, 0.221 lb in s^2]}\n"
+      "  legs: {parent: torso, joint: hip, mass: 0.13 lb s^2/in, inertia: [1.572 lb in s^2, 2.59 "
+      "lb in s^2, 3.54 lb in s^2]}\n"
+      "  left_arm: {parent: torso, joint: left_shoulder, mass: 0.03 lb s^2/in}\n"
+      "joints:\n"
+      "  left_shoulder: {parent: torso, child: left_arm}\n"
+      "belts:\n"
+      "  lap_centre: {slack: 0 in}\n"
+      "run: {duration: 0.1 s}\n";
+  const std::string e = errors(text);
+  EXPECT_EQ(e,
+            "s.yaml:6:3: error: segments.left_arm: the 1971 model has three segments (torso, head, "
+            "legs); found \"left_arm\"\n"
+            "s.yaml:8:3: error: joints.left_shoulder: the 1971 model has two joints (neck, hip); "
+            "found \"left_shoulder\"\n"
+            "s.yaml:10:3: error: belts.lap_centre: the 1971 model has four belt segments "
+            "(left_shoulder, right_shoulder, left_lap, right_lap); found \"lap_centre\"");
+  // A near miss of one of the report's names is suggested.
+  EXPECT_TRUE(has(errors("hsri3d_scenario: 1\nsegments:\n  tosro: {mass: 1 kg}\n"),
+                  "s.yaml:3:3: error: segments.tosro: the 1971 model has three segments (torso, "
+                  "head, legs); found \"tosro\" (did you mean torso?)"));
+}
+
 TEST(ScenarioErrors, TheReportsLimitsAreChecksOfThe1971Model) {
   std::string text = "hsri3d_scenario: 1\nellipsoids:\n";
   for (int i = 1; i <= 11; ++i)
@@ -94,6 +127,18 @@ TEST(ScenarioErrors, TheReportsLimitsAreChecksOfThe1971Model) {
                     "number 1-10 (the 1971 model has 10 ellipsoids), found 11."))
         << e.what();
   }
+  // 26 contacts: the 26th is refused by the compiler at its key, the others are not.
+  text = "hsri3d_scenario: 1\ncontacts:\n";
+  for (int i = 1; i <= 26; ++i)
+    text += "  c" + std::to_string(i) +
+            ": {k1: 100 lb/in, corners: [{time: 0 s, middle: [0 in, 0 in, 0 in], second: [1 in, 0 "
+            "in, 0 in], third: [0 in, 1 in, 0 in]}]}\n";
+  const std::string all = errors(text);
+  EXPECT_TRUE(has(all,
+                  "s.yaml:28:8: error: contacts.c26 (contact number): expected a whole number 1-25 "
+                  "(the 1971 model has 25 contact surfaces), found 26."))
+      << all;
+  EXPECT_EQ(all.find("contacts.c25"), std::string::npos) << all;
 }
 
 }  // namespace

@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
+#include "every_deck.h"
 #include "run_command.h"
 
 namespace fs = std::filesystem;
@@ -82,53 +84,72 @@ TEST(Examples, TheHtmlReportCarriesItsScenario) {
             std::string::npos);
 }
 
-// Every deck of examples/ and tests/fixtures/, converted by `hsri3d convert` and run: the
-// printed pages, the time history and the summary file are the deck's, bit for bit (their first
-// line names the input file).
-TEST(Examples, EveryDeckAndItsScenarioGiveTheSameResults) {
-  const std::vector<std::string> decks = {
-      "examples/a045.deck", "tests/fixtures/decks/all_cards.deck",
-      "tests/fixtures/decks/energy_conservation.deck", "tests/fixtures/decks/variants.deck"};
+// Every deck of examples/ and tests/fixtures/, converted by `hsri3d convert` to a scenario and
+// that scenario converted back to a deck, and all three run: the printed pages, the time
+// history and the summary file are the deck's, bit for bit (a CSV's first line names the
+// input file). A deck whose Q cards read other logical units (all_cards.deck) gives a
+// scenario with their cards inline, so the deck written back runs without its units.
+class EveryDeckRun : public ::testing::TestWithParam<test::DeckCase> {};
+
+TEST_P(EveryDeckRun, ItsScenarioAndTheDeckWrittenBackGiveTheSameResults) {
   auto after_first_line = [](const std::string& text) { return text.substr(text.find('\n')); };
-  for (const std::string& deck : decks) {
-    const std::string stem = fs::path(deck).stem().string();
-    const fs::path d = out_dir(stem + "_deck"), y = out_dir(stem + "_yaml");
-    // all_cards.deck reads logical unit 1 (Q card); a run writes its movie file there, so
-    // the run reads a copy.
+  // The summary file names its input file.
+  auto without_source = [](const std::string& text) {
+    return std::regex_replace(text, std::regex("\"source\":\"[^\"]*\""), "\"source\":\"\"");
+  };
+  {
+    const test::DeckCase& deck = GetParam();
+    const std::string stem = fs::path(deck.path).stem().string();
+    const fs::path d = out_dir(stem + "_deck"), y = out_dir(stem + "_yaml"),
+                   back = out_dir(stem + "_back");
+    // A run writes its movie file to unit 1, so the runs read copies of the units.
     std::string units;
-    if (stem == "all_cards") {
-      fs::copy_file(source("tests/fixtures/decks/all_cards_unit1.deck"), d / "unit1.deck");
-      units = "--unit 1=" + (d / "unit1.deck").string();
+    for (const auto& [n, path] : deck.units) {
+      const fs::path copy = d / ("unit" + std::to_string(n) + ".deck");
+      fs::copy_file(path, copy);
+      units += " --unit " + std::to_string(n) + "=" + copy.string();
     }
     const std::string yaml = (y / (stem + ".yaml")).string();
+    const std::string deck2 = (back / (stem + ".deck")).string();
     std::string out;
-    ASSERT_EQ(test::run_program("convert " + source(deck) + " -o " + yaml + " " + units, out), 0)
+    ASSERT_EQ(test::run_program("convert " + source(deck.path) + " -o " + yaml + units, out), 0)
         << out;
-    // The same exit code (all_cards.deck's run stops with a fatal error, code 3).
-    const int code = test::run_program("run " + source(deck) + " -o " + d.string() + " " + units +
-                                           " --quiet --date \"JAN 1, 1971\"",
-                                       out);
-    EXPECT_TRUE(code == 0 || code == 3) << out;
-    EXPECT_EQ(test::run_program(
-                  "run " + yaml + " -o " + y.string() + " --quiet --date \"JAN 1, 1971\"", out),
-              code)
+    ASSERT_EQ(test::run_program("convert " + yaml + " -o " + deck2, out), 0) << out;
+    EXPECT_EQ(read_text(deck2).find("\nQ"), std::string::npos) << deck2 << ": no Q card";
+    // The same exit code (a fatal error stops some of them: code 3).
+    const std::string options = " --quiet --date \"JAN 1, 1971\"";
+    const int code =
+        test::run_program("run " + source(deck.path) + " -o " + d.string() + units + options, out);
+    EXPECT_TRUE(code == 0 || code == 3) << deck.path << ": " << out;
+    EXPECT_EQ(test::run_program("run " + yaml + " -o " + y.string() + options, out), code) << out;
+    EXPECT_EQ(test::run_program("run " + deck2 + " -o " + back.string() + options, out), code)
         << out;
     int compared = 0;
     for (const auto& f : fs::directory_iterator(d)) {
       const std::string name = f.path().filename().string(), ext = f.path().extension().string();
-      if (ext == ".txt") {
-        EXPECT_EQ(read_text(f.path().string()), read_text((y / name).string())) << deck;
-        ++compared;
-      } else if (ext == ".csv") {  // its first line names the input file
-        EXPECT_EQ(after_first_line(read_text(f.path().string())),
-                  after_first_line(read_text((y / name).string())))
-            << deck << ": " << name;
-        ++compared;
+      if (ext != ".txt" && ext != ".csv" && ext != ".debug" && ext != ".summary") continue;
+      const std::string want = read_text(f.path().string());
+      for (const fs::path& other : {y, back}) {
+        const std::string got = read_text((other / name).string());
+        if (ext == ".csv")
+          EXPECT_EQ(after_first_line(want), after_first_line(got))
+              << deck.path << " and " << (other / name).string();
+        else if (ext == ".summary")
+          EXPECT_EQ(without_source(want), without_source(got))
+              << deck.path << " and " << (other / name).string();
+        else
+          EXPECT_EQ(want, got) << deck.path << " and " << (other / name).string();
       }
+      ++compared;
     }
-    EXPECT_GE(compared, 2) << deck;
+    EXPECT_GE(compared, 2) << deck.path;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryDeck, EveryDeckRun, ::testing::ValuesIn(test::every_deck()),
+                         [](const ::testing::TestParamInfo<test::DeckCase>& i) {
+                           return test::deck_case_name(i.param);
+                         });
 
 TEST(Examples, LateralSledLoadsTheDoor) {
   const fs::path d = out_dir("lateral_sled");

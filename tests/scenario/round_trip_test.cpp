@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "every_deck.h"
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/scenario/scenario.h"
 #include "model_compare.h"
@@ -16,20 +17,7 @@ std::string source(const std::string& relative) {
   return std::string(HSRI3D_SOURCE_DIR) + "/" + relative;
 }
 
-struct DeckCase {
-  const char* path;
-  std::map<int, std::string> units;
-  std::size_t decks;
-};
-
-std::vector<DeckCase> all_decks() {
-  return {{"examples/a045.deck", {}, 1},
-          {"tests/fixtures/decks/all_cards.deck",
-           {{1, source("tests/fixtures/decks/all_cards_unit1.deck")}},
-           1},
-          {"tests/fixtures/decks/energy_conservation.deck", {}, 1},
-          {"tests/fixtures/decks/variants.deck", {}, 3}};
-}
+using test::DeckCase;
 
 void expect_same_models(const DeckSet& a, const DeckSet& b, double tolerance,
                         const std::string& what) {
@@ -46,7 +34,7 @@ class RoundTrip : public ::testing::TestWithParam<DeckCase> {};
 TEST_P(RoundTrip, DeckScenarioDeckGivesTheSameModels) {
   const DeckCase& c = GetParam();
   const DeckSet deck = read_deck_file(source(c.path), c.units);
-  ASSERT_EQ(deck.decks.size(), c.decks);
+  ASSERT_GE(deck.decks.size(), 1u);
   const std::string yaml = scenario_from_cards(deck.cards, ScenarioUnits::Report);
   ASSERT_TRUE(looks_like_scenario(yaml));
   // The scenario's Models are the deck's, bit for bit.
@@ -73,13 +61,25 @@ TEST_P(RoundTrip, SiScenarioRoundTripsToTheDeckPrecision) {
   EXPECT_EQ(scenario_from_cards(again.cards, ScenarioUnits::SI), si);
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryDeck, RoundTrip, ::testing::ValuesIn(all_decks()),
+INSTANTIATE_TEST_SUITE_P(EveryDeck, RoundTrip, ::testing::ValuesIn(test::every_deck()),
                          [](const ::testing::TestParamInfo<DeckCase>& i) {
-                           std::string n = i.param.path;
-                           n = n.substr(n.rfind('/') + 1);
-                           n = n.substr(0, n.find('.'));
-                           return n;
+                           return test::deck_case_name(i.param);
                          });
+
+// The decks found are the ones the tests are meant to cover (a folder moved would lose them).
+TEST(EveryDeck, TheExamplesAndFixturesAreFound) {
+  std::vector<std::string> paths;
+  for (const DeckCase& c : test::every_deck()) paths.push_back(c.path);
+  EXPECT_EQ(paths,
+            (std::vector<std::string>{"examples/a045.deck", "tests/fixtures/decks/all_cards.deck",
+                                      "tests/fixtures/decks/energy_conservation.deck",
+                                      "tests/fixtures/decks/report_limits.deck",
+                                      "tests/fixtures/decks/variants.deck",
+                                      "tests/fixtures/fuzz/deck/a045_pulse_1e30g.deck",
+                                      "tests/fixtures/fuzz/deck/a045_torso_thrown.deck",
+                                      "tests/fixtures/results/a045_short.deck"}));
+  EXPECT_EQ(test::every_deck()[1].units.size(), 1u);  // all_cards.deck reads unit 1
+}
 
 TEST(MultiDeck, LaterRunsSayOnlyWhatTheyChange) {
   const DeckSet deck = read_deck_file(source("tests/fixtures/decks/variants.deck"));

@@ -75,7 +75,7 @@ CardSpec card(char letter, CardKind kind, const char* variant, const char* objec
 const char* const kSegmentNumber =
     "body segment number (1 torso, 2 head, 3 legs; negative: fields 3-5 are body dimensions)";
 const char* const kSegmentNames = "torso|head|legs";
-const char* const kJointLimit = "the 1971 model has two joints, neck and hip";
+const char* const kJointLimit = "the 1971 model has two joints";
 const char* const kBeltLimit = "the 1971 model has four belt segments";
 const char* const kJoints = "neck|hip";
 const char* const kBelts = "left_shoulder|right_shoulder|left_lap|right_lap";
@@ -93,9 +93,7 @@ std::vector<CardSpec> make_specs() {
         dims ? "a body segment: mass, body dimensions (the program computes the moments of "
                "inertia), joint distances"
              : "a body segment: mass, principal moments of inertia, joint distances",
-        {id(1, kSegmentNumber, 1, kSegments,
-            "the 1971 model has three segments; negative when fields 3-5 are body "
-            "dimensions"),
+        {id(1, kSegmentNumber, 1, kSegments, "the 1971 model has three segments"),
          num(2, "mass", "mass, lb s^2/in", "lb s^2/in", R::Positive),
          num(3, dims ? "dimensions[0]" : "inertia[0]",
              "moment of inertia about i, lb in s^2 (or thickness t, in)", dims ? "in" : "lb in s^2",

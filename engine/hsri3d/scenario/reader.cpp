@@ -84,15 +84,18 @@ std::vector<Reader::Named> Reader::named(const YAML::Node& d, const std::string&
   return out;
 }
 
-int Reader::model_index(const Named& entry, const char* names, const std::string& what) {
+int Reader::model_index(const Named& entry, const CardSpec& spec) {
   std::vector<std::string> all;
-  for (int i = 1; !spec_name(names, i).empty(); ++i) {
-    all.push_back(spec_name(names, i));
+  std::string list;
+  for (int i = 1; !spec_name(spec.names, i).empty(); ++i) {
+    all.push_back(spec_name(spec.names, i));
     if (all.back() == entry.name) return i;
+    list += (list.empty() ? "" : ", ") + all.back();
   }
+  // The format names objects freely; the 1971 model has these, and says so at the key.
   const std::string near = did_you_mean(entry.name, all);
   error(entry.key, entry.path,
-        "the 1971 model has " + what + "; found \"" + entry.name + "\"" +
+        std::string(spec.field(1)->note) + " (" + list + "); found \"" + entry.name + "\"" +
             (near.empty() ? "" : " (did you mean " + near + "?)"));
   return 0;
 }

@@ -79,8 +79,9 @@ class Reader {
   CardRecord make(CardKind kind, char letter, Fields f, const YAML::Node& node,
                   const std::string& path);
   int width(CardKind kind, int field) const;
-  // The 1-based index of a report's name (torso, head, legs ...), 0 (reported) for another.
-  int model_index(const Named& entry, const char* names, const std::string& what);
+  // The 1-based index of one of the report's names of the objects of `spec` (torso, head, legs
+  // for the A card), 0 (reported with the limit its field 1 states in the table) for another.
+  int model_index(const Named& entry, const CardSpec& spec);
   std::string field_text(CardKind kind, int field, double v) const {
     return scenario::format_field(v, width(kind, field));
   }

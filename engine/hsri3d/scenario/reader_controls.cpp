@@ -42,9 +42,7 @@ void Reader::simple(char letter, const std::string& variant, const YAML::Node& d
 
 void Reader::belts(const YAML::Node& d, const std::string& prefix) {
   for (const Named& entry : named(d, prefix, "belts")) {
-    const int index = model_index(entry, "left_shoulder|right_shoulder|left_lap|right_lap",
-                                  "four belt segments, left_shoulder, right_shoulder, left_lap "
-                                  "and right_lap");
+    const int index = model_index(entry, *card_spec('L', CardKind::Standard));
     if (index == 0) continue;
     simple('L', "", d, prefix, entry.name, index);
     simple('M', "", d, prefix, entry.name, index);

@@ -12,7 +12,7 @@ void Reader::segments(const YAML::Node& d, const std::string& prefix, bool first
   for (const Named& entry : named(d, prefix, "segments")) {
     const std::string& key = entry.name;
     const std::string& path = entry.path;
-    const int index = model_index(entry, "torso|head|legs", "three segments, torso, head and legs");
+    const int index = model_index(entry, *card_spec('A', CardKind::Standard, "inertia"));
     if (index == 0) continue;
     const YAML::Node seg = entry.value;
     // The three-segment model joins the head (neck) and the legs (hip) to the torso.
@@ -48,7 +48,7 @@ void Reader::joints(const YAML::Node& d, const std::string& prefix) {
   for (const Named& entry : named(d, prefix, "joints")) {
     const std::string& key = entry.name;
     const std::string& path = entry.path;
-    const int index = model_index(entry, "neck|hip", "two joints, neck and hip");
+    const int index = model_index(entry, *card_spec('C', CardKind::Standard));
     if (index == 0) continue;
     const YAML::Node j = entry.value;
     const YAML::Node parent = lookup(j, "parent"), child = lookup(j, "child");
