@@ -80,6 +80,36 @@ TEST(ScenarioErrors, MissingUnitsWrongQuantitiesAndYamlSyntax) {
       << e;
 }
 
+// Keys given twice (YAML allows a key once a map), keys left out that a card needs, and values
+// of the wrong shape: each at its line and column, with what was found.
+TEST(ScenarioErrors, DuplicateAndMissingKeysAndWrongShapes) {
+  const std::string e = errors(
+      "hsri3d_scenario: 1\n"
+      "segments:\n"
+      "  torso: {mass: 0.234 lb s^2/in, inertia: [12.78 lb in s^2, 11.5 lb in s^2, 3.65 lb in "
+      "s^2]}\n"
+      "  head: {inertia: [0.3672 lb in s^2, 0.442 lb in s^2, 0.221 lb in s^2]}\n"
+      "  legs: {mass: 0.13 lb s^2/in, mass: 0.14 lb s^2/in}\n"
+      "output: {list_input: true}\n"
+      "vehicle: {pulses: {x: {delete: [0.1 s], points: [0 s]}}}\n"
+      "runs: 3\n");
+  EXPECT_EQ(e,
+            "s.yaml:1:1: error: run.duration (length of simulation T_max, s): missing: a value > 0 "
+            "is needed\n"
+            "s.yaml:4:9: error: segments.head.mass (mass, lb s^2/in): missing: a value > 0 is "
+            "needed\n"
+            "s.yaml:5:9: error: segments.legs.inertia (moment of inertia about i, lb in s^2 (or "
+            "thickness t, in)): missing: a value > 0 is needed\n"
+            "s.yaml:5:32: error: segments.legs.mass: duplicate key: given on line 5 already; a map "
+            "holds each key once\n"
+            "s.yaml:7:33: error: vehicle.pulses.x.delete[0]: expected [lowest time, highest time], "
+            "found \"0.1 s\"\n"
+            "s.yaml:7:50: error: vehicle.pulses.x.points[0] (acceleration, g (tables 1-3) or "
+            "deg/s^2 (tables 4-6)): expected a point [time, value], found \"0 s\"\n"
+            "s.yaml:8:7: error: runs: expected a list of runs, each with what it changes, found "
+            "\"3\"");
+}
+
 // A scenario of a body the format can name but the 1971 model cannot compile: four segments,
 // a shoulder joint, five belt segments. The format has no such limits (the JSON Schema takes
 // any names); the 1971 model says what it has, at the key, with its line and column.

@@ -63,6 +63,13 @@ YAML::Node lookup(const YAML::Node& node, const std::string& key) {
 
 bool present(const YAML::Node& n) { return n && n.IsDefined() && !n.IsNull(); }
 
+std::string found_text(const YAML::Node& n) {
+  if (!present(n)) return "nothing";
+  if (n.IsMap()) return "a map";
+  if (n.IsSequence()) return "a list";
+  return "\"" + n.Scalar() + "\"";
+}
+
 void Reader::error(const YAML::Node& n, const std::string& key, const std::string& message,
                    const std::string& meaning) {
   DeckDiagnostic d;
@@ -220,6 +227,7 @@ Reader::Fields Reader::fields(const CardSpec& spec, const YAML::Node& object,
       text = "";
     } else {
       text = field_text(spec.kind, f.number, f.fallback);
+      if (!in_range(f, f.fallback)) out.missing.push_back(Missing{&f, key});
     }
     last[id] = text;
     if (!text.empty()) out.text.emplace_back(f.number, text);
@@ -234,7 +242,21 @@ CardRecord Reader::make(CardKind kind, char letter, Fields f, const YAML::Node& 
   CardRecord r = make_card_record(kind, letter, line, where);
   r.where.column_begin = r.where.column_end = where.column_begin;
   r.key = path;
+  // Keys left out that the card needs: one message a key (a vector once, by its own key);
+  // the compiler's complaint about the field then goes to the same key and is dropped.
+  std::map<int, std::string> missing;
+  for (const Missing& m : f.missing) {
+    std::string key = m.key;
+    if (key.back() == ']') key = key.substr(0, key.rfind('['));
+    missing[m.spec->number] = key;
+    bool reported = false;
+    for (const DeckDiagnostic& d : diagnostics_.items()) reported = reported || d.key == key;
+    if (!reported)
+      error(node, key, "missing: a value " + range_symbols(*m.spec) + " is needed",
+            m.spec->meaning);
+  }
   for (CardField& field : r.fields) {
+    if (auto m = missing.find(field.number); m != missing.end()) field.key = m->second;
     auto it = f.where.find(field.number);
     if (it == f.where.end()) continue;
     field.key = it->second.key;
@@ -299,7 +321,9 @@ void Reader::deck(const YAML::Node& d, const std::string& prefix, bool first) {
 
 std::vector<CardRecord> Reader::read(const YAML::Node& root) {
   if (!root.IsMap()) {
-    error(root, "", "a scenario is a map of keys, starting with " + std::string(kScenarioKey));
+    error(root, "",
+          "a scenario is a map of keys, starting with " + std::string(kScenarioKey) + ", found " +
+              found_text(root));
     return {};
   }
   const YAML::Node version = root[kScenarioKey];
@@ -312,12 +336,14 @@ std::vector<CardRecord> Reader::read(const YAML::Node& root) {
   const YAML::Node runs = root["runs"];
   if (present(runs)) {
     if (!runs.IsSequence()) {
-      error(runs, "runs", "expected a list of runs, each with what it changes");
+      error(runs, "runs",
+            "expected a list of runs, each with what it changes, found " + found_text(runs));
     } else {
       for (std::size_t i = 0; i < runs.size(); ++i) {
         const std::string path = "runs[" + std::to_string(i) + "]";
         if (!runs[i].IsMap()) {
-          error(runs[i], path, "expected a map of what the run changes");
+          error(runs[i], path,
+                "expected a map of what the run changes, found " + found_text(runs[i]));
           continue;
         }
         deck(runs[i], path, false);
@@ -362,9 +388,17 @@ void Reader::check_keys(const YAML::Node& node, const std::string& path,
     error(node, path, "expected a single value, found a map");
     return;
   }
+  std::map<std::string, int> lines;  // key -> the line it was first given on
   for (auto it = node.begin(); it != node.end(); ++it) {
     const std::string key = it->first.Scalar();
     const std::string child = path.empty() ? key : path + "." + key;
+    // YAML allows a key once a map; yaml-cpp would keep one of the values without a word.
+    if (auto [first, fresh] = lines.emplace(key, it->first.Mark().line + 1); !fresh) {
+      error(it->first, child,
+            "duplicate key: given on line " + std::to_string(first->second) +
+                " already; a map holds each key once");
+      continue;
+    }
     std::vector<std::string> next;
     for (std::size_t i = 0; i < patterns.size(); ++i) {
       const auto& a = allowed[i];

@@ -30,6 +30,8 @@ std::string join_path(const std::string& a, const std::string& b);
 // Looks a relative key ("center[1]", "yaw.spring") up under `node`; undefined when absent.
 YAML::Node lookup(const YAML::Node& node, const std::string& key);
 bool present(const YAML::Node& n);
+// What a node holds, for "found ...": "nothing", "a map", "a list" or its text in quotes.
+std::string found_text(const YAML::Node& n);
 
 class Reader {
  public:
@@ -43,10 +45,17 @@ class Reader {
     std::string key;
     SourceLocation at;
   };
+  // A key left out whose value when absent lies outside the field's range (a segment's
+  // mass, the run's duration): reported as missing when the card is made.
+  struct Missing {
+    const FieldSpec* spec;
+    std::string key;
+  };
   struct Fields {
     std::vector<std::pair<int, std::string>> text;  // field number -> columns
     std::map<int, Place> where;
     bool any = false;  // a key of the card was given
+    std::vector<Missing> missing;
   };
   // One entry of a named map of a deck (segments, joints, ellipsoids, contacts, belts).
   struct Named {

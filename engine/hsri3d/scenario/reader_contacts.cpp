@@ -21,12 +21,14 @@ void Reader::ellipsoids(const YAML::Node& d, const std::string& prefix) {
     const std::string identity = "B" + std::to_string(n);
     last_.erase(identity);  // an ellipsoid card is always given whole
     Fields f = fields(*card_spec('B', CardKind::Standard), e, path, identity);
-    const YAML::Node restored = lookup(e, "restored");
+    const YAML::Node restored = lookup(e, "restored"), segment = lookup(e, "segment");
     if (present(restored) && restored.Scalar() == "true") {
       f.text.erase(
           std::remove_if(f.text.begin(), f.text.end(), [](const auto& p) { return p.first >= 6; }),
           f.text.end());
+      f.missing.clear();  // restored as it was (Table 8)
     }
+    if (present(segment) && segment.Scalar() == "removed") f.missing.clear();
     f.text.emplace_back(1, field_text(CardKind::Standard, 1, n));
     CardRecord b = make(CardKind::Standard, 'B', f, e, path);
     Fields name = fields(*card_spec('B', CardKind::EllipsoidName), e, path, identity + "n");
@@ -65,7 +67,8 @@ void Reader::contacts(const YAML::Node& d, const std::string& prefix) {
         }
       } else {
         error(present(corners) ? corners : entry.key, path + ".corners",
-              "expected a list of time points (time, middle, second, third corners)");
+              "expected a list of time points (time, middle, second, third corners), found " +
+                  found_text(corners));
       }
     } else {
       // Removing (0 time points) or reinstating (elastic constants all zero) as it was.

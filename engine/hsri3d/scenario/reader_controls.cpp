@@ -54,14 +54,15 @@ void Reader::deletions(const YAML::Node& list, const std::string& path, const Ca
   if (!present(list) || !list.IsSequence()) return;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string key = path + ".delete[" + std::to_string(i) + "]";
+    if (!list[i].IsSequence()) {
+      error(list[i], key, "expected [lowest time, highest time], found " + found_text(list[i]));
+      continue;
+    }
     Fields f;
     for (int k = 0; k < 2; ++k) {
       const std::string kk = key + "[" + std::to_string(k) + "]";
       const YAML::Node v = lookup(list[i], "[" + std::to_string(k) + "]");
-      if (!present(v)) {
-        error(list[i], key, "expected [lowest time, highest time]");
-        continue;
-      }
+      if (!present(v)) continue;  // the length is the key check's (a list of 2 values)
       if (auto t = number(*o.field(2 + k), v, kk)) {
         f.text.emplace_back(2 + k, field_text(CardKind::Standard, 2 + k, *t));
         f.where[2 + k] = Place{kk, at(v)};
@@ -88,7 +89,8 @@ void Reader::pulses(const YAML::Node& d, const std::string& prefix) {
       for (std::size_t i = 0; i < points.size(); ++i) {
         const std::string key = path + ".points[" + std::to_string(i) + "]";
         if (!points[i].IsSequence() || points[i].size() != 2) {
-          error(points[i], key, "expected a point [time, value]", spec.field(3)->meaning);
+          error(points[i], key, "expected a point [time, value], found " + found_text(points[i]),
+                spec.field(3)->meaning);
           continue;
         }
         Fields f;
