@@ -151,6 +151,47 @@ INSTANTIATE_TEST_SUITE_P(EveryDeck, EveryDeckRun, ::testing::ValuesIn(test::ever
                            return test::deck_case_name(i.param);
                          });
 
+// Every subcommand that takes a deck takes a scenario, told apart by its content: the sample
+// scenario under a name without .yaml, and the sample deck under a name ending in .yaml.
+TEST(Examples, EverySubcommandThatTakesADeckTakesAScenarioWhateverItsName) {
+  const fs::path d = out_dir("any_name");
+  fs::copy_file(source("examples/a045.yaml"), d / "sample.input");
+  fs::copy_file(source("examples/a045.deck"), d / "deck.yaml");
+  const std::string scenario = (d / "sample.input").string();
+  std::string out;
+  for (const std::string& file : {scenario, (d / "deck.yaml").string()})
+    EXPECT_EQ(test::run_program("check " + file, out), 0) << file << ": " << out;
+  EXPECT_EQ(test::run_program("run " + scenario + " -o " + (d / "run").string() + " --quiet", out),
+            0)
+      << out;
+  EXPECT_TRUE(fs::exists(d / "run" / "sample.txt"));
+  EXPECT_EQ(test::run_program("injury " + scenario, out), 0) << out;
+  EXPECT_EQ(test::run_program(
+                "compare " + scenario + " --reference " + source("data/reference/a045"), out),
+            0)
+      << out;
+  EXPECT_EQ(test::run_program("export mme " + scenario + " -o " + (d / "mme").string(), out), 0)
+      << out;
+  EXPECT_EQ(test::run_program("correlate " + scenario + " " + source("examples/a045-test"), out),
+            0)
+      << out;
+  // The movie of the sample run, drawn with the contacts and ellipsoids of its scenario.
+  ASSERT_EQ(test::run_program("run " + source("examples/a045.deck") + " -o " +
+                                  (d / "movie").string() + " --quiet --recording 1",
+                              out),
+            0)
+      << out;
+  fs::path movie;
+  for (const auto& f : fs::directory_iterator(d / "movie"))
+    if (f.path().extension() == ".movie") movie = f.path();
+  ASSERT_FALSE(movie.empty());
+  EXPECT_EQ(test::run_program("picture " + movie.string() + " --deck " + scenario +
+                                  " --begin 0 --final 0.01 --svg " + (d / "svg").string(),
+                              out),
+            0)
+      << out;
+}
+
 TEST(Examples, LateralSledLoadsTheDoor) {
   const fs::path d = out_dir("lateral_sled");
   run("examples/lateral_sled.yaml", d);
