@@ -20,6 +20,7 @@
 #include "hsri3d/scenario/scenario.h"
 #include "hsri3d/scenario/schema.h"
 #include "hsri3d/scenario/schema_keys.h"
+#include "model_compare.h"
 #include "run_command.h"
 
 namespace hsri3d {
@@ -374,6 +375,36 @@ TEST(FieldsAgree, AScenarioIsRefusedAtTheKeyWithTheSameRangeAndTheSchemaHasIt) {
     }
   }
   EXPECT_GE(tested, 60);
+}
+
+// The defaults agree: a scenario that gives one key of the R, S and U cards makes those cards
+// with the table's values for the keys it leaves out, and its Model is the Model of the deck
+// without those cards (the values the deck compiler uses when a card is absent).
+TEST(FieldsAgree, TheTablesDefaultsAreTheCompilersWhenACardIsAbsent) {
+  std::string deck;
+  {
+    std::ifstream in(source("examples/a045.deck"));
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n)
+      if (n != 80 && n != 81 && n != 82 && n != 84) deck += line + "\n";  // R, S (2), U
+  }
+  const DeckSet without = read_deck_text(deck, "without.deck");
+  YAML::Node doc = YAML::Load(scenario_from_cards(without.cards, ScenarioUnits::Report));
+  ASSERT_FALSE(doc["integration"]);
+  doc["output"]["recording"] = "none";                   // R field 6
+  doc["integration"]["execution_time_limit"] = "0 min";  // S field 4
+  doc["vehicle"]["pulses"]["x"]["multiplier"] = "1";     // U field 1
+  YAML::Emitter out;
+  out << doc;
+  DiagnosticList diagnostics;
+  const auto cards = cards_from_scenario(out.c_str(), "with.yaml", diagnostics);
+  std::string letters;
+  for (const CardRecord& c : cards) letters += c.letter;
+  for (char c : {'R', 'S', 'U'}) EXPECT_NE(letters.find(c), std::string::npos) << c;
+  const DeckSet with = read_scenario_text(out.c_str(), "with.yaml");
+  test::ModelDiff diff;
+  diff.model(without.decks.at(0), with.decks.at(0));
+  EXPECT_TRUE(diff.differences().empty()) << diff.text();
 }
 
 // The program says the same: `hsri3d check` on a deck and on a scenario, exit code 2.
