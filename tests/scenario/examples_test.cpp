@@ -172,8 +172,7 @@ TEST(Examples, EverySubcommandThatTakesADeckTakesAScenarioWhateverItsName) {
       << out;
   EXPECT_EQ(test::run_program("export mme " + scenario + " -o " + (d / "mme").string(), out), 0)
       << out;
-  EXPECT_EQ(test::run_program("correlate " + scenario + " " + source("examples/a045-test"), out),
-            0)
+  EXPECT_EQ(test::run_program("correlate " + scenario + " " + source("examples/a045-test"), out), 0)
       << out;
   // The movie of the sample run, drawn with the contacts and ellipsoids of its scenario.
   ASSERT_EQ(test::run_program("run " + source("examples/a045.deck") + " -o " +

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -55,6 +56,7 @@ bool checked_field(const FieldSpec& f) {
     case FieldRange::AboveAtMost:
     case FieldRange::Identifier:
     case FieldRange::NonZero:
+    case FieldRange::Pitch:
       return true;
     default:
       return false;
@@ -77,6 +79,8 @@ std::vector<double> outside(const FieldSpec& f) {
       return {f.lo, f.hi + 0.001};
     case FieldRange::NonZero:
       return {0.0};
+    case FieldRange::Pitch:
+      return {90.0, -90.0};
     default:
       return {};
   }
@@ -91,6 +95,8 @@ double inside(const FieldSpec& f) {
       return 1.0;
     case FieldRange::AboveAtMost:
       return f.hi;
+    case FieldRange::Pitch:
+      return 89.99;
     default:
       return f.lo;
   }
@@ -375,6 +381,18 @@ TEST(FieldsAgree, AScenarioIsRefusedAtTheKeyWithTheSameRangeAndTheSchemaHasIt) {
     }
   }
   EXPECT_GE(tested, 60);
+  // Yaw, pitch and roll share a key pattern (initial.torso.angles[]); only the pitch has a
+  // range (not 90 degrees in magnitude), which the compiler checks at its key.
+  std::string yaml = b.yaml;
+  const auto at = yaml.find("angles: [");
+  ASSERT_NE(at, std::string::npos);
+  const auto pitch = yaml.find(", ", at) + 2;
+  yaml.replace(pitch, yaml.find(',', pitch) - pitch, "-90 deg");
+  const auto line = std::count(yaml.begin(), yaml.begin() + static_cast<long>(pitch), '\n') + 1;
+  const FieldSpec& f1 = *card_spec('F', CardKind::Standard)->field(1);
+  EXPECT_TRUE(has_error(scenario_errors(yaml), "initial.torso.angles[1]", static_cast<int>(line), 1,
+                        range_message(f1, "-90.")))
+      << list(scenario_errors(yaml));
 }
 
 // The defaults agree: a scenario that gives one key of the R, S and U cards makes those cards

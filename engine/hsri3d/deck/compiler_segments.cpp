@@ -166,16 +166,9 @@ void DeckCompiler::card_efghi(const CardRecord& c) {
         break;
     }
   };
-  // Table 7: pitch "may not be exactly ninety degrees in magnitude" (the Euler angle rates of
-  // (2.3.5) are singular there).
-  const int pitch_field = c.letter == 'F' ? 1 : c.letter == 'I' ? 3 : c.letter == 'G' ? 5 : 0;
-  for (int f : {pitch_field, c.letter == 'F' ? 7 : 0}) {
-    if (f == 0) continue;
-    if (auto v = number(c, f); v && std::fabs(std::cos(*v * kDegree)) < 1e-9)
-      error(c, f,
-            "a pitch of exactly 90 degrees in magnitude is singular (Table 7); use e.g. "
-            "89.99");
-  }
+  // The pitch fields' range (not 90 degrees in magnitude) is the table's; a value outside is
+  // reported and the card is still applied, as every other field of it is sound.
+  check_fields(c, 1, used);
   apply_to(given_);
   apply_to(inertial_if_absolute_);
 }

@@ -45,6 +45,13 @@ FieldSpec read_by(R range, int n, const char* key, const char* meaning, const ch
   f.choices = choices;
   return f;
 }
+// A pitch angle: Table 7, it "may not be exactly ninety degrees in magnitude" (the Euler angle
+// rates of (2.3.5) are singular there).
+FieldSpec pitch(int n, const char* key, const char* meaning) {
+  FieldSpec f = num(n, key, meaning, "deg", R::Pitch);
+  f.note = "Table 7: the Euler angle rates are singular there; e.g. 89.99";
+  return f;
+}
 FieldSpec text(int n, const char* key, const char* meaning) {
   return num(n, key, meaning, "", R::Text);
 }
@@ -157,20 +164,20 @@ std::vector<CardSpec> make_specs() {
                     num(7, "torso.angles[0]", "initial torso yaw, deg", "deg"),
                     num(8, "torso.rates[0]", "initial torso yaw rate, deg/s", "deg/s")}));
   s.push_back(card('F', K::Standard, "", "initial", "", "initial torso and head angles",
-                   {num(1, "torso.angles[1]", "initial torso pitch, deg", "deg"),
+                   {pitch(1, "torso.angles[1]", "initial torso pitch, deg"),
                     num(2, "torso.rates[1]", "initial torso pitch rate, deg/s", "deg/s"),
                     num(3, "torso.angles[2]", "initial torso roll, deg", "deg"),
                     num(4, "torso.rates[2]", "initial torso roll rate, deg/s", "deg/s"),
                     num(5, "head.angles[0]", "initial head yaw, deg", "deg"),
                     num(6, "head.rates[0]", "initial head yaw rate, deg/s", "deg/s"),
-                    num(7, "head.angles[1]", "initial head pitch, deg", "deg"),
+                    pitch(7, "head.angles[1]", "initial head pitch, deg"),
                     num(8, "head.rates[1]", "initial head pitch rate, deg/s", "deg/s")}));
   s.push_back(card('G', K::Standard, "", "initial", "", "initial head and legs angles",
                    {num(1, "head.angles[2]", "initial head roll, deg", "deg"),
                     num(2, "head.rates[2]", "initial head roll rate, deg/s", "deg/s"),
                     num(3, "legs.angles[0]", "initial legs yaw, deg", "deg"),
                     num(4, "legs.rates[0]", "initial legs yaw rate, deg/s", "deg/s"),
-                    num(5, "legs.angles[1]", "initial legs pitch, deg", "deg"),
+                    pitch(5, "legs.angles[1]", "initial legs pitch, deg"),
                     num(6, "legs.rates[1]", "initial legs pitch rate, deg/s", "deg/s"),
                     num(7, "legs.angles[2]", "initial legs roll, deg", "deg"),
                     num(8, "legs.rates[2]", "initial legs roll rate, deg/s", "deg/s")}));
@@ -184,7 +191,7 @@ std::vector<CardSpec> make_specs() {
   s.push_back(card('I', K::Standard, "", "initial", "", "initial vehicle angles and rates",
                    {num(1, "vehicle.angles[0]", "initial vehicle yaw, deg", "deg"),
                     num(2, "vehicle.rates[0]", "initial vehicle yaw rate, deg/s", "deg/s"),
-                    num(3, "vehicle.angles[1]", "initial vehicle pitch, deg", "deg"),
+                    pitch(3, "vehicle.angles[1]", "initial vehicle pitch, deg"),
                     num(4, "vehicle.rates[1]", "initial vehicle pitch rate, deg/s", "deg/s"),
                     num(5, "vehicle.angles[2]", "initial vehicle roll, deg", "deg"),
                     num(6, "vehicle.rates[2]", "initial vehicle roll rate, deg/s", "deg/s")}));
@@ -535,6 +542,8 @@ bool in_range(const FieldSpec& f, double v) {
       return v > f.lo && v <= f.hi;
     case R::NonZero:
       return v != 0;
+    case R::Pitch:
+      return std::fabs(std::cos(v * kDegree)) >= 1e-9;
     default:
       return true;
   }
@@ -556,6 +565,8 @@ std::string range_expected(const FieldSpec& f) {
                        f);
     case R::NonZero:
       return with_note("expected a negative or a positive number", f);
+    case R::Pitch:
+      return with_note("must not be 90 degrees in magnitude", f);
     default:
       return "";
   }
@@ -580,6 +591,8 @@ std::string range_symbols(const FieldSpec& f) {
       return "> " + number_text(f.lo) + " and <= " + number_text(f.hi);
     case R::NonZero:
       return "not 0";
+    case R::Pitch:
+      return "not +-90 deg";
     default:
       return "";
   }

@@ -30,6 +30,7 @@ enum class FieldRange {
   Switch,       // read as zero or not zero: any number on a card, false/true in a scenario
   Sign,         // read by its sign (negative, zero, positive): any number on a card
   NonZero,      // read by its sign; zero is refused
+  Pitch,        // an angle in degrees, but not 90 in magnitude (Table 7: (2.3.5) is singular)
   Text,         // an alphanumeric field
 };
 
