@@ -206,8 +206,8 @@ TEST(InjuryPage4, CheckNamesTheLineCardAndFieldOfABadProbability) {
   bad.close();
   std::string out;
   EXPECT_EQ(run_program("check " + (dir / "bad.deck").string(), out), 2) << out;
-  EXPECT_NE(out.find("bad.deck:87: error: card Y field 2 (probability of event two): a "
-                     "probability must be in the range 0 to 1, found 1.2"),
+  EXPECT_NE(out.find("bad.deck:87: error: card Y field 2 (probability of event two): must be "
+                     "in the range 0 to 1, found 1.2"),
             std::string::npos)
       << out;
   EXPECT_NE(out.find("no deck of"), std::string::npos) << out;
