@@ -196,29 +196,10 @@ std::string concrete(const YAML::Node& node, const std::vector<std::string>& ste
   return "";
 }
 
-std::vector<std::string> steps_of(const std::string& pattern) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (std::size_t i = 0; i < pattern.size(); ++i) {
-    if (pattern[i] == '.' || pattern[i] == '[') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-      if (pattern[i] == '[') {
-        out.push_back("[]");
-        ++i;
-      }
-    } else {
-      cur += pattern[i];
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
-
 // The schema of a key pattern's value.
 nlohmann::ordered_json schema_at(const nlohmann::ordered_json& root, const std::string& pattern) {
   nlohmann::ordered_json n = root;
-  for (const std::string& s : steps_of(pattern)) {
+  for (const std::string& s : scenario::pattern_steps(pattern)) {
     if (s == "[]")
       n = n.at("items");
     else if (s != "*" && n.contains("properties") && n["properties"].contains(s))
@@ -335,20 +316,20 @@ TEST(FieldsAgree, AScenarioIsRefusedAtTheKeyWithTheSameRangeAndTheSchemaHasIt) {
     }
     YAML::Node root = YAML::Load(b.yaml);
     YAML::Node node;
-    const std::string path = concrete(root, steps_of(k.pattern), 0, "", node);
+    const std::string path = concrete(root, scenario::pattern_steps(k.pattern), 0, "", node);
     ASSERT_FALSE(path.empty()) << k.pattern << ": not in the scenario";
     for (double v : outside(f)) {
       // A reference names a contact or ellipsoid: contact_26 is number 26.
       if (*f.refers_to && v < f.lo) continue;
       YAML::Node doc = YAML::Load(b.yaml);
       YAML::Node at;
-      concrete(doc, steps_of(k.pattern), 0, "", at);
+      concrete(doc, scenario::pattern_steps(k.pattern), 0, "", at);
       at = scalar_text(k, v);
       YAML::Emitter out;
       out << doc;
       const std::string text = out.c_str();
       YAML::Node again;
-      concrete(YAML::Load(text), steps_of(k.pattern), 0, "", again);
+      concrete(YAML::Load(text), scenario::pattern_steps(k.pattern), 0, "", again);
       std::string found = scenario::format_field(v, width(kind_of(f), f.number));
       found.erase(0, found.find_first_not_of(' '));
       const std::string message = range_message(f, found);

@@ -404,28 +404,31 @@ std::vector<CardSpec> make_specs() {
     for (FieldSpec& f : s.back().fields)
       if (f.number >= 2) f.zero_takes = defaults[f.number - 2];
   }
-  s.push_back(
-      card('X', K::Standard, "1", "injury.joint_limits", "",
-           "lower joint angle limits (X card form 1); 0 takes the report's default",
-           {id(1, "tolerance specification index (0, 1 or 2)", 0, 2, "the X card has three forms"),
-            num(2, "lower.neck[0]", "neck yaw lower limit, deg", "deg"),
-            num(3, "lower.neck[1]", "neck pitch lower limit, deg", "deg"),
-            num(4, "lower.neck[2]", "neck roll lower limit, deg", "deg"),
-            num(5, "lower.hip[0]", "hip yaw lower limit, deg", "deg"),
-            num(6, "lower.hip[1]", "hip pitch lower limit, deg", "deg"),
-            num(7, "lower.hip[2]", "hip roll lower limit, deg", "deg"),
-            read_by(R::Switch, 8, "flexible_torso", "torso switch (0 stiff, 1 flexible)",
-                    "false=0|true=1")}));
-  s.push_back(
-      card('X', K::Standard, "2", "injury.joint_limits", "",
-           "upper joint angle limits (X card form 2); 0 takes the report's default",
-           {id(1, "tolerance specification index (0, 1 or 2)", 0, 2, "the X card has three forms"),
-            num(2, "upper.neck[0]", "neck yaw upper limit, deg", "deg"),
-            num(3, "upper.neck[1]", "neck pitch upper limit, deg", "deg"),
-            num(4, "upper.neck[2]", "neck roll upper limit, deg", "deg"),
-            num(5, "upper.hip[0]", "hip yaw upper limit, deg", "deg"),
-            num(6, "upper.hip[1]", "hip pitch upper limit, deg", "deg"),
-            num(7, "upper.hip[2]", "hip roll upper limit, deg", "deg")}));
+  // X forms 1 and 2: the lower and upper joint angle limits, neck then hip, yaw, pitch, roll.
+  for (const char* form : {"1", "2"}) {
+    const bool lower = form[0] == '1';
+    static const char* keys[2][6] = {{"lower.neck[0]", "lower.neck[1]", "lower.neck[2]",
+                                      "lower.hip[0]", "lower.hip[1]", "lower.hip[2]"},
+                                     {"upper.neck[0]", "upper.neck[1]", "upper.neck[2]",
+                                      "upper.hip[0]", "upper.hip[1]", "upper.hip[2]"}};
+    static const char* meanings[2][6] = {
+        {"neck yaw lower limit, deg", "neck pitch lower limit, deg", "neck roll lower limit, deg",
+         "hip yaw lower limit, deg", "hip pitch lower limit, deg", "hip roll lower limit, deg"},
+        {"neck yaw upper limit, deg", "neck pitch upper limit, deg", "neck roll upper limit, deg",
+         "hip yaw upper limit, deg", "hip pitch upper limit, deg", "hip roll upper limit, deg"}};
+    std::vector<FieldSpec> f{
+        id(1, "tolerance specification index (0, 1 or 2)", 0, 2, "the X card has three forms")};
+    for (int n = 2; n <= 7; ++n)
+      f.push_back(num(n, keys[lower ? 0 : 1][n - 2], meanings[lower ? 0 : 1][n - 2], "deg"));
+    if (lower)
+      f.push_back(read_by(R::Switch, 8, "flexible_torso", "torso switch (0 stiff, 1 flexible)",
+                          "false=0|true=1"));
+    s.push_back(card('X', K::Standard, form, "injury.joint_limits", "",
+                     lower
+                         ? "lower joint angle limits (X card form 1); 0 takes the report's default"
+                         : "upper joint angle limits (X card form 2); 0 takes the report's default",
+                     std::move(f)));
+  }
   s.push_back(
       card('Y', K::Standard, "", "injury", "", "probabilities of three events (Y card)",
            {num(1, "events[0].probability", "probability of event one", "", R::Probability),

@@ -32,26 +32,6 @@ struct SchemaNode {
   }
 };
 
-std::vector<std::string> steps(const std::string& pattern) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (std::size_t i = 0; i < pattern.size(); ++i) {
-    if (pattern[i] == '.') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else if (pattern[i] == '[') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-      out.push_back("[]");
-      ++i;
-    } else {
-      cur += pattern[i];
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
-
 std::string regex_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -205,7 +185,7 @@ Json to_json(SchemaNode& n) {
 void insert(SchemaNode& root, const KeyPattern& k) {
   SchemaNode* n = &root;
   std::string path;
-  for (const std::string& s : steps(k.pattern)) {
+  for (const std::string& s : scenario::pattern_steps(k.pattern)) {
     if (s == "[]") {
       if (!n->items) {
         n->items = std::make_unique<SchemaNode>();

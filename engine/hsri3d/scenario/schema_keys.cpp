@@ -106,6 +106,25 @@ std::string next_step(const std::string& full, const std::string& prefix) {
 
 }  // namespace
 
+std::vector<std::string> pattern_steps(const std::string& pattern) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (std::size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] == '.' || pattern[i] == '[') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+      if (pattern[i] == '[') {
+        out.push_back("[]");
+        ++i;
+      }
+    } else {
+      cur += pattern[i];
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
 const std::vector<KeyPattern>& deck_key_patterns() {
   static const std::vector<KeyPattern> patterns = make_patterns();
   return patterns;

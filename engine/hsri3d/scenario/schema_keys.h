@@ -23,6 +23,9 @@ struct KeyPattern {
   const FieldSpec* spec = nullptr;  // the card field's entry in the table (its range), or none
 };
 
+// The steps of a pattern: "contacts.*.corners[].time" -> contacts, *, corners, [], time.
+std::vector<std::string> pattern_steps(const std::string& pattern);
+
 // Every key of one deck (the top of a scenario and each run), in table order.
 const std::vector<KeyPattern>& deck_key_patterns();
 
