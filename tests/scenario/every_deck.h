@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <ostream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -16,6 +17,9 @@ struct DeckCase {
   std::string path;  // relative to the source folder
   std::map<int, std::string> units;
 };
+
+// How GoogleTest prints a case (its path, not its bytes).
+inline void PrintTo(const DeckCase& c, std::ostream* os) { *os << c.path; }
 
 inline std::vector<DeckCase> every_deck() {
   namespace fs = std::filesystem;
