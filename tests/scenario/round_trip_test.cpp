@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "every_deck.h"
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/scenario/scenario.h"
@@ -98,6 +102,32 @@ TEST(MultiDeck, LaterRunsSayOnlyWhatTheyChange) {
   EXPECT_NE(later.find("points:\n            - [0.01 s, -25 g]"), std::string::npos) << later;
   // Run 3 gives the torso's new mass only.
   EXPECT_NE(later.find("torso:\n        mass: 0.25 lb s^2/in\n"), std::string::npos) << later;
+}
+
+// The scenarios written by hand (examples/*.yaml, in SI or the report's units): the deck made
+// from one compiles to its Models to the digits a card field holds, and the scenario written
+// from that deck is a fixed point (scenario -> deck -> scenario gives the same scenario).
+TEST(HandWritten, ExampleScenariosToDecksAndBack) {
+  namespace fs = std::filesystem;
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(source("examples"))) {
+    if (e.path().extension() != ".yaml") continue;
+    ++count;
+    std::ifstream in(e.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string name = e.path().filename().string();
+    const DeckSet scenario = read_scenario_text(text.str(), name);
+    const DeckSet deck = read_deck_text(deck_from_scenario(text.str(), name), "from.deck");
+    expect_same_models(scenario, deck, 1e-6, name + " -> deck");
+    for (ScenarioUnits units : {ScenarioUnits::Report, ScenarioUnits::SI}) {
+      const std::string written = scenario_from_cards(deck.cards, units);
+      const DeckSet again = read_deck_text(deck_from_scenario(written, "w.yaml"), "again.deck");
+      EXPECT_EQ(scenario_from_cards(again.cards, units), written) << name;
+      expect_same_models(deck, again, units == ScenarioUnits::SI ? 5e-6 : 0.0, name + " again");
+    }
+  }
+  EXPECT_EQ(count, 4);
 }
 
 }  // namespace
