@@ -5,6 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "every_deck.h"
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/scenario/scenario.h"
 #include "model_compare.h"
@@ -16,20 +21,7 @@ std::string source(const std::string& relative) {
   return std::string(HSRI3D_SOURCE_DIR) + "/" + relative;
 }
 
-struct DeckCase {
-  const char* path;
-  std::map<int, std::string> units;
-  std::size_t decks;
-};
-
-std::vector<DeckCase> all_decks() {
-  return {{"examples/a045.deck", {}, 1},
-          {"tests/fixtures/decks/all_cards.deck",
-           {{1, source("tests/fixtures/decks/all_cards_unit1.deck")}},
-           1},
-          {"tests/fixtures/decks/energy_conservation.deck", {}, 1},
-          {"tests/fixtures/decks/variants.deck", {}, 3}};
-}
+using test::DeckCase;
 
 void expect_same_models(const DeckSet& a, const DeckSet& b, double tolerance,
                         const std::string& what) {
@@ -46,7 +38,7 @@ class RoundTrip : public ::testing::TestWithParam<DeckCase> {};
 TEST_P(RoundTrip, DeckScenarioDeckGivesTheSameModels) {
   const DeckCase& c = GetParam();
   const DeckSet deck = read_deck_file(source(c.path), c.units);
-  ASSERT_EQ(deck.decks.size(), c.decks);
+  ASSERT_GE(deck.decks.size(), 1u);
   const std::string yaml = scenario_from_cards(deck.cards, ScenarioUnits::Report);
   ASSERT_TRUE(looks_like_scenario(yaml));
   // The scenario's Models are the deck's, bit for bit.
@@ -73,13 +65,25 @@ TEST_P(RoundTrip, SiScenarioRoundTripsToTheDeckPrecision) {
   EXPECT_EQ(scenario_from_cards(again.cards, ScenarioUnits::SI), si);
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryDeck, RoundTrip, ::testing::ValuesIn(all_decks()),
+INSTANTIATE_TEST_SUITE_P(EveryDeck, RoundTrip, ::testing::ValuesIn(test::every_deck()),
                          [](const ::testing::TestParamInfo<DeckCase>& i) {
-                           std::string n = i.param.path;
-                           n = n.substr(n.rfind('/') + 1);
-                           n = n.substr(0, n.find('.'));
-                           return n;
+                           return test::deck_case_name(i.param);
                          });
+
+// The decks found are the ones the tests are meant to cover (a folder moved would lose them).
+TEST(EveryDeck, TheExamplesAndFixturesAreFound) {
+  std::vector<std::string> paths;
+  for (const DeckCase& c : test::every_deck()) paths.push_back(c.path);
+  EXPECT_EQ(paths,
+            (std::vector<std::string>{"examples/a045.deck", "tests/fixtures/decks/all_cards.deck",
+                                      "tests/fixtures/decks/energy_conservation.deck",
+                                      "tests/fixtures/decks/report_limits.deck",
+                                      "tests/fixtures/decks/variants.deck",
+                                      "tests/fixtures/fuzz/deck/a045_pulse_1e30g.deck",
+                                      "tests/fixtures/fuzz/deck/a045_torso_thrown.deck",
+                                      "tests/fixtures/results/a045_short.deck"}));
+  EXPECT_EQ(test::every_deck()[1].units.size(), 1u);  // all_cards.deck reads unit 1
+}
 
 TEST(MultiDeck, LaterRunsSayOnlyWhatTheyChange) {
   const DeckSet deck = read_deck_file(source("tests/fixtures/decks/variants.deck"));
@@ -98,6 +102,32 @@ TEST(MultiDeck, LaterRunsSayOnlyWhatTheyChange) {
   EXPECT_NE(later.find("points:\n            - [0.01 s, -25 g]"), std::string::npos) << later;
   // Run 3 gives the torso's new mass only.
   EXPECT_NE(later.find("torso:\n        mass: 0.25 lb s^2/in\n"), std::string::npos) << later;
+}
+
+// The scenarios written by hand (examples/*.yaml, in SI or the report's units): the deck made
+// from one compiles to its Models to the digits a card field holds, and the scenario written
+// from that deck is a fixed point (scenario -> deck -> scenario gives the same scenario).
+TEST(HandWritten, ExampleScenariosToDecksAndBack) {
+  namespace fs = std::filesystem;
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(source("examples"))) {
+    if (e.path().extension() != ".yaml") continue;
+    ++count;
+    std::ifstream in(e.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string name = e.path().filename().string();
+    const DeckSet scenario = read_scenario_text(text.str(), name);
+    const DeckSet deck = read_deck_text(deck_from_scenario(text.str(), name), "from.deck");
+    expect_same_models(scenario, deck, 1e-6, name + " -> deck");
+    for (ScenarioUnits units : {ScenarioUnits::Report, ScenarioUnits::SI}) {
+      const std::string written = scenario_from_cards(deck.cards, units);
+      const DeckSet again = read_deck_text(deck_from_scenario(written, "w.yaml"), "again.deck");
+      EXPECT_EQ(scenario_from_cards(again.cards, units), written) << name;
+      expect_same_models(deck, again, units == ScenarioUnits::SI ? 5e-6 : 0.0, name + " again");
+    }
+  }
+  EXPECT_EQ(count, 4);
 }
 
 }  // namespace

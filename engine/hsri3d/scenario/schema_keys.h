@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "hsri3d/deck/fields.h"
+
 namespace hsri3d::scenario {
 
 struct KeyPattern {
@@ -18,7 +20,11 @@ struct KeyPattern {
   std::string kind;     // "number", "text", "choice", "name", "flag", "integer"
   char card = ' ';      // the card it fills (' ' structural)
   int field = 0;
+  const FieldSpec* spec = nullptr;  // the card field's entry in the table (its range), or none
 };
+
+// The steps of a pattern: "contacts.*.corners[].time" -> contacts, *, corners, [], time.
+std::vector<std::string> pattern_steps(const std::string& pattern);
 
 // Every key of one deck (the top of a scenario and each run), in table order.
 const std::vector<KeyPattern>& deck_key_patterns();
