@@ -41,6 +41,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(GIF REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(SQLite3 REQUIRED)
 
 # The engine: one folder per part of the report's system, each its own static library so that
 # a part builds and tests on its own; hsri3d_engine is all of them.
@@ -64,8 +65,9 @@ set(HSRI3D_DEPS_picture "output;simulation;mechanics")
 set(HSRI3D_DEPS_testdata "output;injury;simulation")
 set(HSRI3D_DEPS_correlation "testdata;injury")
 set(HSRI3D_DEPS_report "picture;injury;output;simulation;deck;mechanics")
+set(HSRI3D_DEPS_study "scenario;deck;simulation;injury;output;report")
 set(HSRI3D_PARTS deck scenario mechanics integration simulation injury output query picture testdata
-    correlation report)
+    correlation report study)
 set(HSRI3D_PART_TARGETS "")
 foreach(part ${HSRI3D_PARTS})
   file(GLOB part_sources CONFIGURE_DEPENDS engine/hsri3d/${part}/*.cpp)
@@ -96,6 +98,21 @@ endif()
 target_link_libraries(hsri3d_testdata PUBLIC PkgConfig::LIBZIP)
 # Scenarios are read with yaml-cpp (Debian's libyaml-cpp-dev).
 target_link_libraries(hsri3d_scenario PUBLIC yaml-cpp)
+# A study's results database is SQLite (Debian's libsqlite3-dev; docs/studies.md).
+target_link_libraries(hsri3d_study PUBLIC SQLite::SQLite3)
+# `mpirun -np N hsri3d study run` spreads a study's runs over MPI ranks (OpenMPI from Debian's
+# libopenmpi-dev); on when MPI is found, the program runs without it otherwise.
+option(HSRI3D_MPI "Build studies over MPI ranks when MPI is found" ON)
+set(HSRI3D_STUDY_MPI OFF)  # whether it was found (the installed package's config needs it too)
+if(HSRI3D_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C interface only (the C++ bindings are deprecated)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    target_link_libraries(hsri3d_study PUBLIC MPI::MPI_CXX)
+    target_compile_definitions(hsri3d_study PUBLIC HSRI3D_HAVE_MPI=1)
+    set(HSRI3D_STUDY_MPI ON)
+  endif()
+endif()
 add_library(hsri3d_engine INTERFACE)
 target_link_libraries(hsri3d_engine INTERFACE ${HSRI3D_PART_TARGETS})
 
@@ -152,6 +169,10 @@ if(HSRI3D_TESTS)
   # The scenario tests also run the program (convert; runs of decks and of their scenarios).
   if(TARGET test_scenario)
     add_dependencies(test_scenario hsri3d)
+  endif()
+  # The study tests run the program too (exit codes, kill -9 and resume, shards, MPI).
+  if(TARGET test_study)
+    add_dependencies(test_study hsri3d)
   endif()
 endif()
 

@@ -6,7 +6,9 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev
           libcairo2-dev libgif-dev libzip-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
-          clang-format help2man)
+          clang-format help2man
+          # studies: the results database (SQLite) and MPI (OpenMPI; docs/studies.md)
+          libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin)
 # Node.js and npm (for bundling the report's front end): the machine's own when it has them
 # (a Node.js package that bundles npm conflicts with Debian's npm package).
 command -v node > /dev/null || packages+=(nodejs)

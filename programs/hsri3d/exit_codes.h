@@ -10,6 +10,9 @@ enum ExitCode : int {
   kExitBadInput = 2,    // bad input: a bad deck, file or data set, a missing file, a usage error
   kExitRunStopped = 3,  // a run stopped by a fatal error (report Table 19); what it had is kept
   kExitBelowGate = 4,   // an agreement or rating below a gate the user asked for
+  // Stopped by Ctrl-C (SIGINT) before it was done, what it had kept whole (a study goes on
+  // where it stopped when run again): 128 + SIGINT, as a shell reports a program it interrupted.
+  kExitInterrupted = 130,
 };
 
 }  // namespace hsri3d::cli

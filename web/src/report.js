@@ -9,6 +9,7 @@ import uPlot from 'uplot';
 import uplotCss from 'uplot/dist/uPlot.min.css';
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { buildStudy } from './study.js';
 
 const COLORS = ['#1f59bf', '#d9540d', '#1a8c40', '#9926a6', '#bf1a26', '#4d4d4d', '#0d99a6', '#a68c0d'];
 
@@ -295,6 +296,12 @@ function main() {
   style.textContent = uplotCss;
   document.head.appendChild(style);
   const data = JSON.parse(document.getElementById('hsri3d-data').textContent);
+  // A study's report (hsri3d study report) is drawn by study.js from the same bundle.
+  if (data.kind === 'study') {
+    buildStudy(data);
+    document.body.setAttribute('data-ready', '1');
+    return;
+  }
   buildCharts(data);
   buildView(data);
   window.hsri3dReport = { selfCheck, show: (k) => view.show && view.show(k) };

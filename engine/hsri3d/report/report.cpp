@@ -464,17 +464,27 @@ std::string ratings_table(const json& c) {
 
 }  // namespace
 
-std::string report_html(const RunResult& run, const json& injury, const ReportOptions& options) {
-  const std::string bundle = load_web_bundle(options.bundle_path);
-  const json data = report_data(run, options);
+std::string html_page(const std::string& title, const std::string& body, const json& data,
+                      const std::string& bundle) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   // No network at view time: the policy forbids every fetch but inline script, style and data.
   h += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src "
        "'unsafe-inline'; style-src 'unsafe-inline'; img-src data: blob:\">\n";
-  h += "<title>" + html_escape(run.model.title.empty() ? "hsri3d run" : run.model.title) +
-       "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+  h +=
+      "<title>" + html_escape(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+  h += body;
+  h += "<script type=\"application/json\" id=\"hsri3d-data\">" + script_safe(data.dump()) +
+       "</script>\n";
+  h += "<script>" + script_end_safe(bundle) + "</script>\n</body>\n</html>\n";
+  return h;
+}
+
+std::string report_html(const RunResult& run, const json& injury, const ReportOptions& options) {
+  const std::string bundle = load_web_bundle(options.bundle_path);
+  const json data = report_data(run, options);
+  std::string h;
   h += "<h1>" + html_escape(run.model.title) + "</h1>\n";
   h +=
       "<p>HSRI three-dimensional crash victim simulator (report of 1971, re-implemented). Units: "
@@ -495,10 +505,7 @@ std::string report_html(const RunResult& run, const json& injury, const ReportOp
   h += injury.is_null() || injury.empty() ? std::string("<p>No injury data given.</p>\n")
                                           : json_html(injury);
   h += "<footer>Written by " + html_escape(options.generator) + ".</footer>\n";
-  h += "<script type=\"application/json\" id=\"hsri3d-data\">" + script_safe(data.dump()) +
-       "</script>\n";
-  h += "<script>" + script_end_safe(bundle) + "</script>\n</body>\n</html>\n";
-  return h;
+  return html_page(run.model.title.empty() ? "hsri3d run" : run.model.title, h, data, bundle);
 }
 
 void write_report(const std::string& path, const RunResult& run, const json& injury,

@@ -50,4 +50,10 @@ void write_report(const std::string& path, const RunResult& run, const nlohmann:
 // Text made safe inside HTML elements and attributes.
 std::string html_escape(const std::string& s);
 
+// A whole self-contained page of the report's front end: `body` (HTML), then `data` in
+// <script id="hsri3d-data"> and the bundle inline; the front end draws what `data` holds (a
+// run's report, or a study's when data["kind"] is "study"). Nothing is fetched at view time.
+std::string html_page(const std::string& title, const std::string& body, const nlohmann::json& data,
+                      const std::string& bundle);
+
 }  // namespace hsri3d::report

@@ -11,7 +11,11 @@ if ! command -v node > /dev/null || [[ ! -d "$here/node_modules/ajv" ]]; then
   exit 77
 fi
 shopt -s nullglob
-examples=("$root"/examples/*.yaml)
+# The scenarios among the examples (a study file, hsri3d_study: 1, is another format).
+examples=()
+for f in "$root"/examples/*.yaml; do
+  grep -q '^hsri3d_scenario:' "$f" && examples+=("$f")
+done
 ((${#examples[@]})) || { echo "no examples/*.yaml" >&2; exit 1; }
 node "$here/validate.mjs" "$root/docs/scenario.schema.json" "${examples[@]}" || exit 1
 node "$here/validate.mjs" --expect-invalid "$root/docs/scenario.schema.json" \

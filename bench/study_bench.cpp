@@ -1,0 +1,88 @@
+// Runs per second of a study of the sample deck (docs/studies.md, docs/performance.md): a Monte
+// Carlo study of examples/a045.deck (cushion stiffness, shoulder belt slack, pulse amplitude),
+// responses only (HIC15, chest 3 ms clip, the head's largest forward excursion; no time
+// histories), into a fresh SQLite database, on 1 and 2 threads. Counters: runs_per_s (wall
+// clock) and runs_per_s_per_core (divided by the threads); the speed-up on 2 cores is their
+// runs_per_s ratio. Each iteration is a whole study: plan, model checks, runs, database writes.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "hsri3d/study/runner.h"
+#include "hsri3d/study/study_file.h"
+
+namespace hsri3d::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace hsri3d::study;
+
+constexpr int kRuns = 24;
+
+const PreparedStudy& prepared() {
+  static const PreparedStudy p = [] {
+    const fs::path dir = fs::temp_directory_path() / "hsri3d_study_bench";
+    fs::create_directories(dir);
+    std::ofstream(dir / "bench.yaml")
+        << "hsri3d_study: 1\nbase: " << HSRI3D_SOURCE_DIR
+        << "/examples/a045.deck\nparameters:\n"
+           "  cushion_k1: {path: contacts.seat_cushion.k1, range: [150, 350]}\n"
+           "  slack: {path: belts.left_shoulder.slack, range: [0, 2]}\n"
+           "  pulse: {pulse_scale: amplitude, range: [0.8, 1.2]}\n"
+           "design: {type: monte_carlo, runs: "
+        << kRuns
+        << ", seed: 1}\nresponses:\n  hic15: {criterion: HIC15}\n"
+           "  chest: {criterion: CHEST 3 MS CLIP}\n  head_x: {channel: head_x_disp, of: max}\n";
+    return prepare_study(read_study_file((dir / "bench.yaml").string()));
+  }();
+  return p;
+}
+
+void BM_StudyOfTheSampleDeck(benchmark::State& state) {
+  const PreparedStudy& p = prepared();
+  const int jobs = static_cast<int>(state.range(0));
+  const fs::path db = fs::temp_directory_path() / "hsri3d_study_bench" / "bench.sqlite";
+  RunnerOptions options;
+  options.jobs = jobs;
+  std::int64_t runs = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (const char* ext : {"", "-wal", "-shm"}) fs::remove(db.string() + ext);
+    state.ResumeTiming();
+    const StudySummary s = run_study(p, db.string(), options);
+    runs += s.done + s.stopped + s.failed;
+  }
+  state.counters["runs_per_s"] =
+      benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kIsRate);
+  state.counters["runs_per_s_per_core"] =
+      benchmark::Counter(static_cast<double>(runs) / jobs, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_StudyOfTheSampleDeck)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace hsri3d::bench
+
+namespace hsri3d::bench {
+namespace {
+
+// The study's own cost per run besides the simulation: the run's scenario text compiled to its
+// Model (the scenario reader and deck compiler, with their checks).
+void BM_StudyRunModel(benchmark::State& state) {
+  const PreparedStudy& p = prepared();
+  std::size_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(p.base->model_for(p.runs[i++ % p.runs.size()].values));
+}
+BENCHMARK(BM_StudyRunModel)->Unit(benchmark::kMillisecond);
+
+// One run as the study makes it: Model, simulation with its steps, injury, responses.
+void BM_StudyExecuteRun(benchmark::State& state) {
+  const PreparedStudy& p = prepared();
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(execute_run(p, p.runs[i++ % p.runs.size()]));
+}
+BENCHMARK(BM_StudyExecuteRun)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace hsri3d::bench

@@ -1,0 +1,225 @@
+// A run's Model from the study's base (variant.h).
+
+#include "hsri3d/study/variant.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "hsri3d/deck/deck.h"
+#include "hsri3d/scenario/naming.h"
+#include "hsri3d/scenario/scenario.h"
+#include "hsri3d/scenario/units.h"
+
+namespace hsri3d::study {
+
+namespace {
+
+std::string read_whole(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The node at a key path ("belts.left_shoulder.anchor[1]"), or a message saying where the path
+// leaves the base (with the keys that are there).
+YAML::Node node_at(const YAML::Node& root, const std::string& path, std::string& problem) {
+  YAML::Node cur = root;
+  std::string done;
+  std::size_t i = 0;
+  while (i < path.size()) {
+    if (path[i] == '.') {
+      ++i;
+      continue;
+    }
+    if (path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      const std::string digits = path.substr(i + 1, close == std::string::npos ? 0 : close - i - 1);
+      if (close == std::string::npos || digits.empty() ||
+          digits.find_first_not_of("0123456789") != std::string::npos) {
+        problem = "\"" + path + "\" is not a key path (list items are written [0], [1], ...)";
+        return {};
+      }
+      const std::size_t k = std::stoul(digits);
+      if (!cur.IsSequence() || k >= cur.size()) {
+        problem = (done.empty() ? "the top" : done) + " is not a list with an item " + digits;
+        return {};
+      }
+      cur.reset(cur[k]);
+      done += "[" + digits + "]";
+      i = close + 1;
+      continue;
+    }
+    std::size_t end = path.find_first_of(".[", i);
+    if (end == std::string::npos) end = path.size();
+    const std::string key = path.substr(i, end - i);
+    std::vector<std::string> keys;
+    if (cur.IsMap())
+      for (auto it = cur.begin(); it != cur.end(); ++it) keys.push_back(it->first.Scalar());
+    const YAML::Node next = cur.IsMap() ? cur[key] : YAML::Node();
+    if (!cur.IsMap() || !next) {
+      const std::string near = scenario::did_you_mean(key, keys);
+      problem = "the base has no \"" + key + "\" under " + (done.empty() ? "the top" : done) +
+                (near.empty() ? "" : " (did you mean " + near + "?)");
+      return {};
+    }
+    cur.reset(next);
+    done += (done.empty() ? "" : ".") + key;
+    i = end;
+  }
+  return cur;
+}
+
+}  // namespace
+
+StudyBase::StudyBase(Study& study) : name_(study.base_path) {
+  if (!std::filesystem::is_regular_file(study.base_path))
+    throw StudyError(study.base_where, "no such file: " + study.base_path);
+  study.base_text = read_whole(study.base_path);
+  try {
+    if (looks_like_scenario(study.base_text)) {
+      text_ = study.base_text;
+    } else {
+      const DeckSet set = read_deck_text(study.base_text, study.base_path);
+      text_ = scenario_from_cards(set.cards, ScenarioUnits::Report);
+    }
+    const DeckSet set = read_scenario_text(text_, name_);
+    if (set.decks.empty()) throw StudyError(study.base_where, study.base_path + ": no run");
+    base_model_ = set.decks.front();
+    base_model_.scenario = text_;
+  } catch (const DeckError& e) {
+    throw StudyError(study.base_where, "the base has errors:\n" + std::string(e.what()));
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(text_);
+  } catch (const YAML::Exception& e) {
+    throw StudyError(study.base_where, std::string("the base is no YAML: ") + e.what());
+  }
+  for (std::size_t p = 0; p < study.parameters.size(); ++p) {
+    Parameter& par = study.parameters[p];
+    if (par.kind != Parameter::Kind::Path) continue;
+    const Unit* first_unit = nullptr;
+    for (std::size_t k = 0; k < par.paths.size(); ++k) {
+      const std::string& path = par.paths[k];
+      std::string problem;
+      const YAML::Node n = node_at(root, path, problem);
+      if (!problem.empty()) throw StudyError(par.where, "unknown path " + path + ": " + problem);
+      if (!n.IsScalar())
+        throw StudyError(par.where, "the base's " + path + " is a " + (n.IsMap() ? "map" : "list") +
+                                        ", not a single value");
+      std::string why;
+      const auto v = parse_value_with_unit(n.Scalar(), why);
+      if (!v)
+        throw StudyError(par.where, "the base's " + path + " is \"" + n.Scalar() +
+                                        "\", not a number a study can vary");
+      const Unit* u = v->unit.empty() ? nullptr : find_unit(v->unit);
+      if (k == 0) first_unit = u;
+      if ((u == nullptr) != (first_unit == nullptr) ||
+          (u && std::string(u->quantity) != first_unit->quantity))
+        throw StudyError(par.where, "paths moved together hold the same quantity: " + path +
+                                        " is \"" + n.Scalar() + "\", " + par.paths[0] + " is in " +
+                                        (first_unit ? first_unit->symbol : "no unit"));
+      const auto pos = static_cast<std::size_t>(n.Mark().pos);
+      if (text_.compare(pos, n.Scalar().size(), n.Scalar()) != 0)
+        throw StudyError(par.where, "the base's " + path +
+                                        " must be written plainly (unquoted, on one line) for a "
+                                        "study to vary it");
+      spans_.push_back({pos, n.Scalar().size(), p});
+    }
+    if (par.unit.empty()) {
+      if (first_unit) par.unit = first_unit->symbol;
+    } else {
+      const Unit* given = find_unit(par.unit);
+      if (!given)
+        throw StudyError(par.where,
+                         "unknown unit \"" + par.unit + "\"" +
+                             (first_unit ? std::string(" (") + first_unit->quantity + ": " +
+                                               units_of_quantity(first_unit->quantity) + ")"
+                                         : ""));
+      if (!first_unit)
+        throw StudyError(par.where,
+                         "the base's " + par.paths[0] + " has no unit; give the parameter none");
+      if (std::string(given->quantity) != first_unit->quantity)
+        throw StudyError(par.where, "unit " + par.unit + " is no " + first_unit->quantity +
+                                        " (the base's " + par.paths[0] + " is in " +
+                                        first_unit->symbol + ")");
+    }
+  }
+  std::sort(spans_.begin(), spans_.end(),
+            [](const Span& a, const Span& b) { return a.begin < b.begin; });
+  for (std::size_t i = 1; i < spans_.size(); ++i)
+    if (spans_[i].begin == spans_[i - 1].begin)
+      throw StudyError(study.parameters[spans_[i].parameter].where,
+                       "two parameters vary the same path");
+  parameters_ = study.parameters;
+}
+
+std::string StudyBase::scenario_for(const std::vector<double>& values) const {
+  std::string out;
+  out.reserve(text_.size() + 16 * spans_.size());
+  std::size_t at = 0;
+  for (const Span& s : spans_) {
+    out.append(text_, at, s.begin - at);
+    const Parameter& p = parameters_[s.parameter];
+    // The shortest text that reads back as the same double.
+    out += fmt::format("{}", values[s.parameter]);
+    if (!p.unit.empty()) out += " " + p.unit;
+    at = s.begin + s.size;
+  }
+  out.append(text_, at, std::string::npos);
+  return out;
+}
+
+Model StudyBase::model_for(const std::vector<double>& values) const {
+  const std::string text = scenario_for(values);
+  double amplitude = 1.0, time = 1.0;
+  for (std::size_t p = 0; p < parameters_.size(); ++p) {
+    const Parameter& par = parameters_[p];
+    if (par.kind == Parameter::Kind::Path) continue;
+    if (!(values[p] > 0.0))
+      throw StudyError(par.where,
+                       fmt::format("{} = {}: a pulse scale must be positive", par.name, values[p]));
+    (par.kind == Parameter::Kind::PulseAmplitude ? amplitude : time) *= values[p];
+  }
+  Model m;
+  try {
+    DeckSet set = read_scenario_text(text, name_);
+    m = std::move(set.decks.front());
+  } catch (const DeckError& e) {
+    // Name the parameter whose path the reader complains of, with the value it was given.
+    std::string message;
+    StudyPlace where = parameters_.empty() ? StudyPlace{} : parameters_[0].where;
+    for (const DeckDiagnostic& d : e.diagnostics()) {
+      if (!d.is_error()) continue;
+      for (const Parameter& par : parameters_)
+        for (const std::string& path : par.paths)
+          if (d.key == path) where = par.where;
+      message += (message.empty() ? "" : "; ") + (d.key.empty() ? "" : d.key + ": ") + d.message;
+    }
+    std::string given;
+    for (std::size_t p = 0; p < values.size(); ++p)
+      given += fmt::format("{}{} = {}{}", p ? ", " : "", parameters_[p].name, values[p],
+                           parameters_[p].unit.empty() ? "" : " " + parameters_[p].unit);
+    throw StudyError(where, "the values " + given + " are not acceptable: " + message);
+  }
+  scale_pulses(m, amplitude, time);
+  m.scenario = text;
+  return m;
+}
+
+void scale_pulses(Model& model, double amplitude, double time) {
+  if (amplitude == 1.0 && time == 1.0) return;
+  for (AccelerationTable& t : model.acceleration_tables)
+    for (auto& [at, value] : t.points) {
+      at *= time;
+      value *= amplitude;
+    }
+}
+
+}  // namespace hsri3d::study
