@@ -112,10 +112,14 @@ TEST(HandWritten, ExampleScenariosToDecksAndBack) {
   int count = 0;
   for (const auto& e : fs::directory_iterator(source("examples"))) {
     if (e.path().extension() != ".yaml") continue;
-    ++count;
     std::ifstream in(e.path());
     std::stringstream text;
     text << in.rdbuf();
+    // Study files (docs/studies.md) live beside the scenarios; their first key says so.
+    if (text.str().find("\nhsri3d_study:") != std::string::npos ||
+        text.str().rfind("hsri3d_study:", 0) == 0)
+      continue;
+    ++count;
     const std::string name = e.path().filename().string();
     const DeckSet scenario = read_scenario_text(text.str(), name);
     const DeckSet deck = read_deck_text(deck_from_scenario(text.str(), name), "from.deck");

@@ -17,8 +17,7 @@ using namespace hsri3d::study;
 namespace {
 
 fs::path make_study(const std::string& name, int seed) {
-  const fs::path dir = fs::temp_directory_path() / ("hsri3d_shard_" + name);
-  fs::create_directories(dir);
+  const fs::path dir = hsri3d::test::fresh_folder("shard_" + name);
   hsri3d::test::write_study(
       dir, hsri3d::test::sample_study(
                "  slack: {paths: [belts.left_shoulder.slack, belts.right_shoulder.slack], range: "

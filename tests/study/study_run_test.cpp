@@ -58,8 +58,8 @@ TEST(StudyFile, ErrorsNameTheLineAndKey) {
       study_text("  edge: {path: contacts.seat_cushion.edge_constant, range: [0.1, 0.9]}\n",
                  "{type: latin_hypercube, runs: 8, seed: 1}"));
   EXPECT_EQ(range.rfind("s.yaml:4:3: parameters.edge: the values edge = ", 0), 0u) << range;
-  EXPECT_NE(range.find("contacts.seat_cushion.edge_constant: the edge constant must lie in 0 < "
-                       "lambda <= 0.5"),
+  EXPECT_NE(range.find("contacts.seat_cushion.edge_constant: must be above 0 and at most 0.5 "
+                       "(equation 2.5.2), found .507442504 (run 1)"),
             std::string::npos)
       << range;
   // A design with no runs.

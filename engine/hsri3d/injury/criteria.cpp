@@ -1,6 +1,7 @@
 #include "hsri3d/injury/criteria.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -244,6 +245,39 @@ HicResult hic(const Series& a_g, double L) {
       }
       while (window[head] < r) ++head;
       row_bound[r] = window_bound(P[e] - P[r], std::max(a[window[head]], 0.0), 0.0, Lw);
+    }
+  }
+  // A tighter bound of each row, by window widths: the widths (0, Lw] are cut into kBands bands
+  // [w_k, w_k+1] in geometric steps. A window of row r with width in band k lies in
+  // [t[r], t[r+1] + w_k+1], so its integral is at most P(t[r+1] + w_k+1) - P(t[r]) (P at the
+  // first sample at or beyond that time bounds it from above), and its HIC at most that to the
+  // 2.5 over w_k^1.5; in the narrowest band, at most w_1 M^2.5. The row's bound is the largest
+  // over the bands. Rows that start long before a peak, whose windows reach the peak only when
+  // wide, so get bounds far below the best window, and are never searched.
+  {
+    constexpr int kBands = 24;
+    constexpr double kRatio = 1.189207115002721;  // 2^(1/4)
+    std::array<double, kBands + 1> w{};
+    w[kBands] = Lw;
+    for (int k = kBands; k > 0; --k) w[k - 1] = w[k] / kRatio;
+    w[0] = 0.0;
+    std::array<std::size_t, kBands + 1> idx{};  // first sample at or beyond t[r+1] + w[k]
+    for (std::size_t r = 0; r < rows; ++r) {
+      double m = 0.0;  // max(a, 0) over the reach of the row
+      double bound = 0.0;
+      for (int k = 1; k <= kBands; ++k) {
+        std::size_t& e = idx[k];
+        e = std::max(e, r + 1);
+        while (e + 1 < n && t[e] < t[r + 1] + w[k]) ++e;
+        const double D = P[e] - P[r];
+        if (k == 1) {
+          for (std::size_t q = r; q <= e; ++q) m = std::max(m, a[q]);
+          bound = w[1] * pow25(m);
+        } else {
+          bound = std::max(bound, pow25(D) / (w[k - 1] * std::sqrt(w[k - 1])));
+        }
+      }
+      row_bound[r] = std::min(row_bound[r], bound);
     }
   }
 
