@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -175,6 +179,50 @@ TEST(ParsePrintedValue, EveryValueOfTheReferenceCsvs) {
     }
   }
   EXPECT_EQ(values, 41 * (10 + 10 + 10 + 10 + 7 + 13 + 13 + 10 + 18 + 13));
+}
+
+}  // namespace
+}  // namespace hsri3d
+
+namespace hsri3d {
+namespace {
+
+// format_fixed and format_exponent write their digits with std::to_chars: the same text as the
+// C library's %.*f and %.*e for values of every magnitude and sign, at every precision the
+// pages use (ties included: the decimal expansion of a double is exact in both).
+TEST(NumberFormat, ToCharsWritesWhatPrintfWrites) {
+  std::mt19937_64 rng(1971);
+  std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
+  std::uniform_int_distribution<int> exponent(-12, 12);
+  int checked = 0;
+  for (int i = 0; i < 100000; ++i) {
+    double v = mantissa(rng) * std::pow(10.0, exponent(rng));
+    if (i % 10 == 0) v = std::round(v * 1000.0) / 1000.0 + 0.0005;  // near a tie of 3 decimals
+    for (int d : {0, 1, 2, 3, 4, 6}) {
+      char buf[512];
+      std::snprintf(buf, sizeof buf, "%.*f", d, v);
+      std::string expected = buf;
+      if (d == 0) expected += '.';
+      ASSERT_EQ(format_fixed(v, d), expected) << v << " F." << d;
+      ++checked;
+    }
+    for (int d : {1, 4, 5, 8}) {
+      // the FORTRAN 0.dddd mantissa rebuilt from the C library's d.ddd
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.*e", d - 1, v);
+      const std::string c = buf;
+      const std::string f = format_exponent(v, d, ExponentSign::Modern, 'E');
+      // the same digits and an exponent one higher
+      std::string digits;
+      for (char ch : c.substr(0, c.find('e')))
+        if (std::isdigit(static_cast<unsigned char>(ch))) digits += ch;
+      ASSERT_EQ(f.substr(f.find('.') + 1, digits.size()), digits) << v << " E." << d << " " << c;
+      ASSERT_EQ(std::atoi(f.c_str() + f.find('E') + 1), std::atoi(c.c_str() + c.find('e') + 1) + 1)
+          << v;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 1000000);
 }
 
 }  // namespace

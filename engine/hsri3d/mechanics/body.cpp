@@ -96,6 +96,24 @@ Vec3 BodyKinematics::hip() const {
   return z_.head<3>() + to_inertial(Segment::Torso, Vec3(0, 0, g_.rho3));
 }
 
+namespace {
+
+// The columns of z a segment's c.g. depends on (2.3.9): the torso position and angles, and the
+// segment's own angles (head, legs). The other columns of its Jacobian are zero.
+struct Columns {
+  std::array<int, 9> index{};
+  int count = 0;
+};
+Columns cg_columns(Segment s) {
+  Columns c;
+  for (int i = 0; i < 6; ++i) c.index[c.count++] = i;
+  if (s != Segment::Torso)
+    for (int j = 0; j < 3; ++j) c.index[c.count++] = angle_index(s) + j;
+  return c;
+}
+
+}  // namespace
+
 void mass_matrix_and_velocity_terms(const BodyKinematics& k, Mat12& M, Vec12& QT) {
   M.setZero();
   QT.setZero();
@@ -104,9 +122,20 @@ void mass_matrix_and_velocity_terms(const BodyKinematics& k, Mat12& M, Vec12& QT
     const Segment seg = static_cast<Segment>(s);
     const PointKinematics& c = k.cg(seg);
     const double m = g.mass[s];
-    // translational part of T (2.3.7)
-    M.noalias() += m * c.jacobian.transpose() * c.jacobian;
-    QT.noalias() -= m * c.jacobian.transpose() * c.bias_acceleration;
+    // translational part of T (2.3.7): m J^T J and -m J^T b over the columns J has (a product
+    // of the 3 x 12 Jacobian with itself would be mostly zeros).
+    const Columns cols = cg_columns(seg);
+    for (int a = 0; a < cols.count; ++a) {
+      const int i = cols.index[a];
+      const Vec3 ji = m * c.jacobian.col(i);
+      for (int b = 0; b <= a; ++b) {
+        const int j = cols.index[b];
+        const double v = ji.dot(c.jacobian.col(j));
+        M(i, j) += v;
+        if (i != j) M(j, i) += v;
+      }
+      QT[i] -= ji.dot(c.bias_acceleration);
+    }
     // rotational part of T (2.3.4): alpha = E * rates
     const SegmentFrame& f = k.frame(seg);
     const Mat3 I = g.inertia[s].asDiagonal();

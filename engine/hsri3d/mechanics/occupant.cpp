@@ -2,13 +2,47 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 
 #include "hsri3d/model/run_error.h"
 
 namespace hsri3d {
+
+namespace {
+
+// m zdd = Q for the symmetric positive definite 12 x 12 mass matrix: Cholesky m = L L^T in place
+// (the lower triangle), then the two triangular solves; loops of fixed length, no allocation,
+// no blocking (for this size Eigen's LLT spends most of its time choosing a kernel). False when
+// a pivot is not positive (or not a number): the matrix is not positive definite.
+bool solve_positive_definite(Mat12 m, const Vec12& q, Vec12& x) {
+  constexpr int n = kDof;
+  for (int j = 0; j < n; ++j) {
+    double d = m(j, j);
+    for (int k = 0; k < j; ++k) d -= m(j, k) * m(j, k);
+    if (!(d > 0.0)) return false;
+    d = std::sqrt(d);
+    m(j, j) = d;
+    for (int i = j + 1; i < n; ++i) {
+      double s = m(i, j);
+      for (int k = 0; k < j; ++k) s -= m(i, k) * m(j, k);
+      m(i, j) = s / d;
+    }
+  }
+  for (int i = 0; i < n; ++i) {  // L y = q
+    double s = q[i];
+    for (int k = 0; k < i; ++k) s -= m(i, k) * x[k];
+    x[i] = s / m(i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {  // L^T x = y
+    double s = x[i];
+    for (int k = i + 1; k < n; ++k) s -= m(k, i) * x[k];
+    x[i] = s / m(i, i);
+  }
+  return true;
+}
+
+}  // namespace
 
 ThreeSegmentOccupant::ThreeSegmentOccupant(const Model& model, bool literal_negative_force_rule)
     : model_(model),
@@ -145,12 +179,10 @@ void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
   add_joint_forces(model_, ctx, joint_initial_angles_, ev.QJ, ev.joints);
   // Stage 4: m zdd = Q (2.2.2), m symmetric positive definite away from the singularity.
   const Vec12 Q = ev.QG + ev.QT + ev.QC + ev.QB + ev.QJ;
-  Eigen::LLT<Mat12> llt(M);
-  if (llt.info() != Eigen::Success)
+  if (!solve_positive_definite(M, Q, ev.zdd))
     throw SimulationError(t, fmt::format("AT TIME = {:8.4f} FATAL ERROR, MASS MATRIX NOT POSITIVE "
                                          "DEFINITE (CHECK MASSES AND MOMENTS OF INERTIA)",
                                          t));
-  ev.zdd = llt.solve(Q);
   require_finite_accelerations(t, ev.zdd, ev.QG, ev.QT, ev.QC, ev.QB, ev.QJ);
   if (debug && debug->on(12, 1)) {
     debug->line(12, -1, ev.QG.data(), kDof);

@@ -76,6 +76,10 @@ class Finder {
 template <typename V>
 void require_finite_accelerations(double t, const V& zdd, const V& QG, const V& QT, const V& QC,
                                   const V& QB, const V& QJ) {
+  // The common case costs a pass over the numbers; names are looked for only when one is bad.
+  if (zdd.allFinite() && QG.allFinite() && QT.allFinite() && QC.allFinite() && QB.allFinite() &&
+      QJ.allFinite())
+    return;
   finite_check::Finder f;
   f.vector(QG, "GRAVITY FORCE");
   f.vector(QT, "VELOCITY-PRODUCT FORCE");

@@ -1,6 +1,7 @@
 #include "hsri3d/output/number_format.h"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -35,9 +36,15 @@ std::string format_fixed(double value, int decimals) {
   if (auto s = non_finite(value)) return *s;
   if (decimals < 0) decimals = 0;
   if (value == 0.0) return exact_zero(value, decimals > 0);
+  // std::to_chars writes what printf's %.*f writes (correctly rounded), without the locale and
+  // format parsing (tests/output/number_format_test.cpp compares the two).
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  std::string s(buf);
+  const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed, decimals);
+  std::string s(buf, r.ec == std::errc{} ? r.ptr : buf);
+  if (r.ec != std::errc{}) {
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+    s = buf;
+  }
   if (decimals == 0) s += '.';  // FORTRAN F10.0 writes the point: "38."
   return s;
 }
@@ -49,8 +56,13 @@ std::string format_exponent(double value, int digits, ExponentSign sign, char le
   // d.ddde+XX from the C library (which carries the rounding into the exponent), rewritten as
   // the FORTRAN 0.dddd mantissa with the exponent one higher.
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*e", digits - 1, value);
-  std::string s(buf);
+  const auto r =
+      std::to_chars(buf, buf + sizeof buf, value, std::chars_format::scientific, digits - 1);
+  std::string s(buf, r.ec == std::errc{} ? r.ptr : buf);
+  if (r.ec != std::errc{}) {
+    std::snprintf(buf, sizeof buf, "%.*e", digits - 1, value);
+    s = buf;
+  }
   const std::size_t e = s.find('e');
   const bool negative = s[0] == '-';
   std::string mantissa;
