@@ -42,6 +42,24 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(GIF REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# The Python module (python/, docs/python.md): built when Python's development files and
+# pybind11 are found (Debian's python3-dev, pybind11-dev), into build/python/. Debian's
+# python3 is the one with Debian's NumPy and pytest; another python3 first on the PATH (pyenv,
+# conda) has none of them, so /usr/bin/python3 is taken unless -DPython3_EXECUTABLE says other.
+# Not in the sanitizer and fuzzing builds: Python cannot load a module built with their runtimes.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the Python module")
+endif()
+set(HSRI3D_PYTHON_DEFAULT OFF)
+if(NOT HSRI3D_SANITIZE AND NOT HSRI3D_FUZZ)
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(HSRI3D_PYTHON_DEFAULT ON)
+  endif()
+endif()
+option(HSRI3D_PYTHON "Build the Python module hsri3d (pybind11)" ${HSRI3D_PYTHON_DEFAULT})
+
 # The engine: one folder per part of the report's system, each its own static library so that
 # a part builds and tests on its own; hsri3d_engine is all of them.
 add_library(hsri3d_model INTERFACE)
@@ -75,6 +93,10 @@ foreach(part ${HSRI3D_PARTS})
     add_library(hsri3d_${part} INTERFACE)
   endif()
   list(APPEND HSRI3D_PART_TARGETS hsri3d_${part})
+  # The Python module is a shared object: the parts it links are compiled position-independent.
+  if(HSRI3D_PYTHON AND part_sources)
+    set_target_properties(hsri3d_${part} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
 endforeach()
 foreach(part ${HSRI3D_PARTS})
   get_target_property(kind hsri3d_${part} TYPE)
@@ -114,6 +136,11 @@ add_executable(hsri3d ${HSRI3D_PROGRAM_SOURCES})
 target_include_directories(hsri3d PRIVATE programs/hsri3d)
 target_link_libraries(hsri3d PRIVATE hsri3d_engine CLI11::CLI11)
 
+# The Python module (python/, docs/python.md), linked from the engine's parts.
+if(HSRI3D_PYTHON)
+  add_subdirectory(python)
+endif()
+
 if(HSRI3D_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -149,6 +176,23 @@ if(HSRI3D_TESTS)
   # by scripts/build.sh); skipped without node/ajv unless CI is set.
   add_test(NAME scenario_schema COMMAND ${CMAKE_SOURCE_DIR}/tests/scenario/schema/run_check.sh)
   set_tests_properties(scenario_schema PROPERTIES SKIP_RETURN_CODE 77)
+  # The Python module's tests (pytest, tests/python/), one ctest per file. They skip what is
+  # missing on a developer's machine (pandas, nbconvert) but fail when CI is set (conftest.py);
+  # without the module at all, the test fails when CI is set and skips otherwise.
+  file(GLOB HSRI3D_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/python/test_*.py)
+  foreach(test_file ${HSRI3D_PYTHON_TESTS})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    if(HSRI3D_PYTHON)
+      add_test(NAME python_${test_name}
+        COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+      set_tests_properties(python_${test_name} PROPERTIES ENVIRONMENT
+        "PYTHONPATH=${CMAKE_BINARY_DIR}/python;HSRI3D_SOURCE_DIR=${CMAKE_SOURCE_DIR};HSRI3D_BINARY=$<TARGET_FILE:hsri3d>"
+        TIMEOUT 600)
+    else()
+      add_test(NAME python_${test_name} COMMAND ${CMAKE_SOURCE_DIR}/tests/python/module_missing.sh)
+      set_tests_properties(python_${test_name} PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
+  endforeach()
   # The scenario tests also run the program (convert; runs of decks and of their scenarios).
   if(TARGET test_scenario)
     add_dependencies(test_scenario hsri3d)

@@ -56,6 +56,9 @@ set(HSRI3D_INSTALL_PYTHONDIR "lib/python3/dist-packages" CACHE PATH
   "Where the Python module of hsri3d is installed (relative to the prefix)")
 if(TARGET hsri3d_python)
   install(TARGETS hsri3d_python LIBRARY DESTINATION ${HSRI3D_INSTALL_PYTHONDIR} COMPONENT python)
+  # Its type stubs beside it (PEP 561: a stub file of the module's name).
+  install(FILES ${CMAKE_SOURCE_DIR}/python/hsri3d.pyi DESTINATION ${HSRI3D_INSTALL_PYTHONDIR}
+    COMPONENT python)
 endif()
 
 # The test: install into a temporary prefix and use it with no source tree in reach. Not in the

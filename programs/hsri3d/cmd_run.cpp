@@ -2,25 +2,20 @@
 // runs each, and writes the printed output (input data, output data, injury data pages), the
 // machine-readable results, and the recording files of the R card.
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
-#include <sstream>
 
 #include "command.h"
 #include "exit_codes.h"
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/injury/injury.h"
-#include "hsri3d/output/injury_pages.h"
 #include "hsri3d/output/movie_file.h"
-#include "hsri3d/output/page.h"
-#include "hsri3d/output/printed_input.h"
-#include "hsri3d/output/printed_output.h"
 #include "hsri3d/output/results_csv.h"
 #include "hsri3d/output/results_json.h"
+#include "hsri3d/output/run_printout.h"
 #include "hsri3d/output/summary_file.h"
 #include "hsri3d/scenario/scenario.h"
 #include "hsri3d/simulation/simulate.h"
@@ -30,17 +25,6 @@ namespace fs = std::filesystem;
 
 namespace hsri3d::cli {
 namespace {
-
-// The date in the page headings, as the 1971 program printed it ("FEB 23, 1971").
-std::string today() {
-  static const char* months[] = {"JAN", "FEB", "MAR", "APR", "MAY", "JUN",
-                                 "JUL", "AUG", "SEP", "OCT", "NOV", "DEC"};
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&now, &tm);
-  return std::string(months[tm.tm_mon]) + " " + std::to_string(tm.tm_mday) + ", " +
-         std::to_string(1900 + tm.tm_year);
-}
 
 struct RunArgs {
   std::string deck;
@@ -68,7 +52,7 @@ int run(const RunArgs& a) {
 
   fs::create_directories(a.output);
   const std::string stem = fs::path(a.deck).stem().string();
-  const std::string date = a.date.empty() ? today() : a.date;
+  const std::string date = a.date.empty() ? printout_date() : a.date;
   const bool several = set.decks.size() > 1;
   int exit_code = kExitDone;
   // One printout for all decks of the file, as the report's SPRINT, written whole when the last
@@ -117,20 +101,12 @@ int run(const RunArgs& a) {
     for (const auto& m : result.messages) std::cerr << name << ": " << m.text << '\n';
 
     // Printed output (4.2): input data (unless T field 3), output data, injury data.
-    std::ostringstream deck_printout;
-    PageWriter pages(deck_printout, model.title, date);
-    if (model.switches.list_input) write_input_pages(pages, model);
-    write_output_pages(pages, result);
     InjuryOptions injury_options;
     injury_options.debug = debug.get();
     InjuryReport injury = evaluate_injury(result, injury_options);
-    write_injury_pages(pages, result, injury);
-    for (const auto& m : result.messages) deck_printout << ' ' << m.text << '\n';
-    if (!result.completed)
-      deck_printout << " RUN STOPPED AT TIME = " << result.stop_time << ": " << result.stop_reason
-                    << '\n';
-    if (several) write_file_atomically(base.string() + ".txt", deck_printout.str());
-    printout += deck_printout.str();
+    const std::string deck_printout = run_printout(model, result, injury, date);
+    if (several) write_file_atomically(base.string() + ".txt", deck_printout);
+    printout += deck_printout;
 
     const nlohmann::json injury_json = injury_to_json(injury);
     write_results(base.string() + ".json", result, injury_json);

@@ -1,0 +1,49 @@
+"""The example script of docs/python.md and the notebook of examples/ run as a user runs them, so
+that they cannot rot."""
+
+import os
+import re
+import subprocess
+import sys
+
+from conftest import SOURCE_DIR, require_module
+
+
+def env():
+    e = dict(os.environ)
+    # The scripts run in a folder of their own: the module's folder as an absolute path.
+    e["PYTHONPATH"] = os.pathsep.join(
+        os.path.abspath(p) for p in e.get("PYTHONPATH", "").split(os.pathsep) if p)
+    e["HSRI3D_SOURCE_DIR"] = str(SOURCE_DIR)
+    e["MPLBACKEND"] = "Agg"
+    return e
+
+
+def test_sweep_script_of_the_docs(hsri3d, tmp_path):
+    require_module("matplotlib", "matplotlib is not installed (python3-matplotlib)")
+    text = (SOURCE_DIR / "docs" / "python.md").read_text()
+    section = text.split("## A sweep, plotted", 1)[1]
+    script = re.search(r"```python\n(.*?)```", section, re.S).group(1)
+    done = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, env=env(),
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "belt_slack_sweep.png").stat().st_size > 1000
+    peaks = [float(x) for x in re.findall(r"head x up to ([-0-9.]+) in", done.stdout)]
+    assert len(peaks) == 5
+    # More slack in the shoulder belts, the head goes further forward.
+    assert all(b > a for a, b in zip(peaks, peaks[1:])), peaks
+
+
+def test_notebook_executes(hsri3d, tmp_path):
+    require_module("matplotlib", "matplotlib is not installed (python3-matplotlib)")
+    require_module("nbconvert", "jupyter nbconvert is not installed (jupyter-nbconvert)")
+    require_module("ipykernel", "the Python kernel is not installed (python3-ipykernel)")
+    notebook = SOURCE_DIR / "examples" / "python_sweep.ipynb"
+    done = subprocess.run(
+        [sys.executable, "-m", "nbconvert", "--to", "notebook", "--execute",
+         "--ExecutePreprocessor.timeout=300", "--output-dir", str(tmp_path), str(notebook)],
+        env=env(), capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr
+    executed = (tmp_path / "python_sweep.ipynb").read_text()
+    assert "4140 printed values" in executed
+    assert '"output_type": "error"' not in executed
