@@ -238,7 +238,10 @@ deck file's stem. Every file is written whole (a temporary file renamed).)")
       .def("__repr__", [](const PyResult& r) {
         return "<hsri3d.Result " + std::to_string(r.run->points.size()) +
                " print points to t = " + std::to_string(r.run->stop_time) + " s" +
-               (r.run->completed ? "" : ", stopped: " + r.run->stop_reason) + ">";
+               (r.run->completed             ? ""
+                : r.run->stop_reason.empty() ? ", short of T_max (a State's part)"
+                                             : ", stopped: " + r.run->stop_reason) +
+               ">";
       });
 }
 

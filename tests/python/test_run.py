@@ -181,3 +181,21 @@ def test_scenario_runs_like_its_deck(hsri3d, sample_result, np):
     r = hsri3d.run(str(SAMPLE_SCENARIO))
     for key, values in sample_result.channels.items():
         assert np.array_equal(r.channels[key], values), key
+
+
+def test_run_stopped_by_a_fatal_error(hsri3d, np, tmp_path):
+    # The S card's execution time limit (0.1 ms of processor time; the run needs tens of ms)
+    # stops the run with Table 19's message: not an exception, a result that says where and why.
+    s = hsri3d.read(str(SAMPLE_SCENARIO))
+    s.integration.execution_time_limit = "0.1 ms"
+    r = hsri3d.run(s)
+    assert not r.completed
+    assert "RUN TIME LIMIT" in r.stop_reason
+    assert r.stop_time < 0.2 and r.time[-1] <= r.stop_time
+    assert [m["kind"] for m in r.messages] == ["fatal"]
+    assert "RUN STOPPED AT TIME" in r.pages
+    assert "stopped" in repr(r)
+    r.write(str(tmp_path), name="stopped")
+    assert (tmp_path / "stopped.csv").stat().st_size > 0
+    summary = json.loads((tmp_path / "stopped.json").read_text())
+    assert json.dumps(summary).count("RUN TIME LIMIT") >= 1
