@@ -178,7 +178,8 @@ if(HSRI3D_TESTS)
   set_tests_properties(scenario_schema PROPERTIES SKIP_RETURN_CODE 77)
   # The Python module's tests (pytest, tests/python/), one ctest per file. They skip what is
   # missing on a developer's machine (pandas, nbconvert) but fail when CI is set (conftest.py);
-  # without the module at all, the test fails when CI is set and skips otherwise.
+  # without the module at all, the test fails when CI is set and skips otherwise (but for the
+  # sanitizer and fuzzing builds, which never make it).
   file(GLOB HSRI3D_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/python/test_*.py)
   foreach(test_file ${HSRI3D_PYTHON_TESTS})
     get_filename_component(test_name ${test_file} NAME_WE)
@@ -188,7 +189,7 @@ if(HSRI3D_TESTS)
       set_tests_properties(python_${test_name} PROPERTIES ENVIRONMENT
         "PYTHONPATH=${CMAKE_BINARY_DIR}/python;HSRI3D_SOURCE_DIR=${CMAKE_SOURCE_DIR};HSRI3D_BINARY=$<TARGET_FILE:hsri3d>"
         TIMEOUT 600)
-    else()
+    elseif(NOT HSRI3D_SANITIZE AND NOT HSRI3D_FUZZ)  # those builds never make the module
       add_test(NAME python_${test_name} COMMAND ${CMAKE_SOURCE_DIR}/tests/python/module_missing.sh)
       set_tests_properties(python_${test_name} PROPERTIES SKIP_RETURN_CODE 77)
     endif()

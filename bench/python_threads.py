@@ -12,6 +12,7 @@ machine.
 
 import argparse
 import concurrent.futures
+import hashlib
 import os
 import pathlib
 import time
@@ -43,11 +44,21 @@ def main():
         two = best(a.repeat, lambda: list(pool.map(hsri3d.run, [model, model])))
         many = best(a.repeat, lambda: list(pool.map(hsri3d.run, [model] * a.runs)))
     serial = best(1, lambda: [hsri3d.run(model) for _ in range(a.runs)])
+    # A control that is known to release the GIL: when two threads of it do not finish in about
+    # the time of one either, the machine has no two free cores now, and the figures above say
+    # nothing of the module.
+    data = b"x" * 50_000_000
+    digest = lambda _: hashlib.sha256(data).digest()
+    control_one = best(a.repeat, lambda: digest(0))
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:
+        control_two = best(a.repeat, lambda: list(pool.map(digest, [0, 1])))
     print(f"cores: {os.cpu_count()}")
     print(f"one run:                     {one * 1000:8.1f} ms")
     print(f"two runs in two threads:     {two * 1000:8.1f} ms  (one run's time x {two / one:.2f})")
     print(f"{a.runs} runs, one after another: {serial * 1000:8.1f} ms")
     print(f"{a.runs} runs, pool of 2 threads: {many * 1000:8.1f} ms  (speed-up {serial / many:.2f})")
+    print(f"control, sha256 (releases the GIL): two threads take one's time x "
+          f"{control_two / control_one:.2f}")
 
 
 if __name__ == "__main__":

@@ -26,7 +26,8 @@ std::shared_ptr<ScenarioFile> make_file(DeckSet set, const std::string& source, 
   return f;
 }
 
-std::shared_ptr<ScenarioFile> read(py::handle path_like, const std::map<int, std::string>& units) {
+std::shared_ptr<ScenarioFile> read(const py::object& path_like,
+                                   const std::map<int, std::string>& units) {
   const std::string path = path_of(path_like);
   DeckSet set = read_model_file(path, units);  // raises for a file it cannot open
   std::ifstream in(path, std::ios::binary);

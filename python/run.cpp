@@ -23,7 +23,7 @@ struct PyState {
 };
 
 // What may be run: a Model, a Scenario (its deck `deck`), or the path of a deck or scenario file.
-std::shared_ptr<const Model> model_of(py::handle what, int deck) {
+std::shared_ptr<const Model> model_of(const py::object& what, int deck) {
   if (py::isinstance<PyModel>(what)) return what.cast<const PyModel&>().model;
   std::shared_ptr<ScenarioFile> file;
   if (py::isinstance<ScenarioFile>(what)) {
@@ -67,13 +67,14 @@ auto without_gil(Body&& body) {
   raise_error(problem);
 }
 
-PyResult run(py::handle what, int deck, bool literal_negative_force, const std::string& date) {
+PyResult run(const py::object& what, int deck, bool literal_negative_force,
+             const std::string& date) {
   const std::shared_ptr<const Model> model = model_of(what, deck);
   return without_gil(
       [&] { return make_result(simulate(*model, options_of(literal_negative_force)), date); });
 }
 
-PyState simulate_to(py::handle what, std::optional<double> until, int deck,
+PyState simulate_to(const py::object& what, std::optional<double> until, int deck,
                     bool literal_negative_force, const std::string& date) {
   check_until(until);
   const std::shared_ptr<const Model> model = model_of(what, deck);
