@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <filesystem>
+#include <functional>
 
 #include "bindings.h"
 #include "hsri3d/output/channels.h"
@@ -65,6 +66,54 @@ py::list channel_info(const PyResult& r) {
     out.append(d);
   }
   return out;
+}
+
+py::array_t<double> rows_of(const std::vector<StepSample>& steps, std::size_t width,
+                            const std::function<double(const StepSample&, std::size_t)>& value) {
+  py::array_t<double> a({static_cast<py::ssize_t>(steps.size()), static_cast<py::ssize_t>(width)});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    for (std::size_t j = 0; j < width; ++j)
+      m(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = value(steps[i], j);
+  return a;
+}
+
+// The injury channels at every established integration step (RunResult::steps), the samples the
+// injury criteria are computed from: linear accelerations in g (report's 386.4 in/s^2), angular
+// in rad/s^2, forces in lb.
+py::dict step_arrays(const PyResult& r) {
+  const std::vector<StepSample>& st = r.run->steps;
+  auto g = [](const Vec3& v, std::size_t j) { return v[static_cast<int>(j)] / kStandardGravity; };
+  py::dict out;
+  std::vector<double> t;
+  for (const StepSample& s : st) t.push_back(s.time);
+  out["time"] = column(t);
+  out["head_acceleration"] =
+      rows_of(st, 3, [&](const StepSample& s, std::size_t j) { return g(s.head_acceleration, j); });
+  out["head_acceleration_b"] = rows_of(
+      st, 3, [&](const StepSample& s, std::size_t j) { return g(s.head_acceleration_b, j); });
+  out["chest_acceleration_b"] = rows_of(
+      st, 3, [&](const StepSample& s, std::size_t j) { return g(s.chest_acceleration_b, j); });
+  out["head_angular_acceleration_b"] = rows_of(st, 3, [](const StepSample& s, std::size_t j) {
+    return s.head_angular_acceleration_b[static_cast<int>(j)];
+  });
+  out["chest_force"] = rows_of(st, 1, [](const StepSample& s, std::size_t) {
+                         return s.chest_force;
+                       }).attr("reshape")(-1);
+  out["belt_force"] = rows_of(st, kBeltSegments,
+                              [](const StepSample& s, std::size_t j) { return s.belt_force[j]; });
+  return out;
+}
+
+py::dict step_units() {
+  py::dict u;
+  u["time"] = "s";
+  for (const char* k : {"head_acceleration", "head_acceleration_b", "chest_acceleration_b"})
+    u[k] = "g";
+  u["head_angular_acceleration_b"] = "rad/s^2";
+  u["chest_force"] = "lb";
+  u["belt_force"] = "lb";
+  return u;
 }
 
 py::list messages(const PyResult& r) {
@@ -213,6 +262,16 @@ void bind_result(py::module_& m) {
           "injury", [](const PyResult& r) { return to_python(r.injury_json); },
           "The injury results (Table 15 pages 2-5 and the modern criteria) as a dict, as in the "
           "results JSON.")
+      .def_property_readonly("steps", &step_arrays,
+                             "The injury channels at every established integration step: "
+                             "{\"time\": (n,), \"head_acceleration\": (n, 3) inertial, "
+                             "\"head_acceleration_b\", \"chest_acceleration_b\": (n, 3) in "
+                             "the segment's axes, \"head_angular_acceleration_b\": (n, 3), "
+                             "\"chest_force\": (n,), \"belt_force\": (n, 4)}; units in "
+                             "result.step_units.")
+      .def_property_readonly(
+          "step_units", [](const PyResult&) { return step_units(); },
+          "{step array: unit}: g, rad/s^2, lb, s.")
       .def_property_readonly("messages", &messages,
                              "The run's messages: [{kind: warning|fatal, time: s, text}].")
       .def_property_readonly(

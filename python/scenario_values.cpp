@@ -223,6 +223,9 @@ YAML::Node find(const YAML::Node& root, const Path& path, std::size_t* missing =
 [[noreturn]] void no_such_key(const YAML::Node& root, const Path& path, std::size_t missing) {
   Path parent(path.begin(), path.begin() + static_cast<long>(missing));
   const YAML::Node at = find(root, parent);
+  if (std::holds_alternative<std::size_t>(path[missing]))
+    throw py::index_error(path_text(Path(path.begin(), path.begin() + missing + 1)) +
+                          ": no such list item (the list has " + std::to_string(at.size()) + ")");
   std::string text =
       "no " + path_text(Path(path.begin(), path.begin() + missing + 1)) + " in the scenario";
   if (const auto* k = std::get_if<std::string>(&path[missing]); k && at.IsMap()) {

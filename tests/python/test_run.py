@@ -199,3 +199,19 @@ def test_run_stopped_by_a_fatal_error(hsri3d, np, tmp_path):
     assert (tmp_path / "stopped.csv").stat().st_size > 0
     summary = json.loads((tmp_path / "stopped.json").read_text())
     assert json.dumps(summary).count("RUN TIME LIMIT") >= 1
+
+
+def test_steps_are_the_injury_samples(sample_result, np):
+    st, units = sample_result.steps, sample_result.step_units
+    n = st["time"].shape[0]
+    assert n > 400 and np.all(np.diff(st["time"]) > 0)
+    assert st["head_acceleration"].shape == (n, 3) and st["belt_force"].shape == (n, 4)
+    assert st["chest_force"].shape == (n,)
+    assert units["head_acceleration"] == "g" and units["belt_force"] == "lb"
+    assert set(units) == set(st)
+    # Every print time is an established step: there the step sample's head acceleration (g,
+    # inertial) is the printed channel's (Table 21 variable 10, head X-accel).
+    i = np.searchsorted(st["time"], sample_result.time)
+    assert np.allclose(st["time"][i], sample_result.time, rtol=0, atol=1e-12)
+    assert np.allclose(st["head_acceleration"][i, 0], sample_result.channels["head_x_accel"],
+                       rtol=1e-12, atol=1e-9)

@@ -88,3 +88,21 @@ def test_unknown_and_wrong_keys(hsri3d):
         s.belts["left_shoulder"].slack = "3 lb"
     with pytest.raises(TypeError):
         s.belts["left_shoulder"].slack = object()
+
+
+def test_later_runs_of_a_scenario(hsri3d, np):
+    # examples/belt_slack_variants.yaml: the first run is the whole scenario, each later run
+    # (runs:) says only what it changes; its left shoulder slack is 50 mm in run 2.
+    from conftest import SOURCE_DIR
+    s = hsri3d.read(str(SOURCE_DIR / "examples" / "belt_slack_variants.yaml"))
+    assert len(s) == 3
+    assert s.runs[0].belts["left_shoulder"].slack == pytest.approx(50 / 25.4, rel=1e-15)
+    assert s.get("runs[1].belts.left_shoulder.slack") == pytest.approx(100 / 25.4, rel=1e-15)
+    before = [m.title for m in s.decks]
+    s.runs[0].belts["left_shoulder"].slack = "0 mm"  # run 2 now has the slack of run 1
+    s.runs[0].title = "FRONTAL 48 KM/H, 3-POINT BELT, SHOULDER SLACK 0 MM, AGAIN"
+    assert [m.title for m in s.decks] == [before[0], s.runs[0].title, before[2]]
+    first, second = hsri3d.run(s, deck=1), hsri3d.run(s, deck=2)
+    assert np.array_equal(first.channels["head_x_disp"], second.channels["head_x_disp"])
+    with pytest.raises(IndexError):
+        s.runs[5]
