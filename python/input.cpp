@@ -124,6 +124,12 @@ void bind_input(py::module_& m) {
       .def(
           "to_deck", [](const ScenarioFile& f) { return deck_from_scenario(f.yaml, f.source); },
           "The card deck (80-column cards) of the scenario document.")
+      .def(
+          "copy", [](const ScenarioFile& f) { return std::make_shared<ScenarioFile>(f); },
+          "A copy to change on its own (a variant of a sweep); the original stays as it is.")
+      .def("__copy__", [](const ScenarioFile& f) { return std::make_shared<ScenarioFile>(f); })
+      .def("__deepcopy__",
+           [](const ScenarioFile& f, py::handle) { return std::make_shared<ScenarioFile>(f); })
       .def("__len__", [](const ScenarioFile& f) { return f.set.decks.size(); })
       .def("__repr__", [](const ScenarioFile& f) {
         return "<hsri3d.Scenario " + f.kind + " \"" + f.source + "\", " +

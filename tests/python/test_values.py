@@ -106,3 +106,12 @@ def test_later_runs_of_a_scenario(hsri3d, np):
     assert np.array_equal(first.channels["head_x_disp"], second.channels["head_x_disp"])
     with pytest.raises(IndexError):
         s.runs[5]
+
+
+def test_copy_changes_on_its_own(hsri3d):
+    import copy
+    s = hsri3d.read(str(SAMPLE_SCENARIO))
+    for variant in (s.copy(), copy.copy(s), copy.deepcopy(s)):
+        variant.belts["left_shoulder"].slack = 2.0
+        assert variant.belts["left_shoulder"].slack == 2.0 and variant.changed
+    assert s.belts["left_shoulder"].slack == 0.5 and not s.changed
