@@ -27,10 +27,12 @@ declare -A seeds=(
   [boundary_file]="tests/fixtures/pictures/*.bounds"
   [talk3]="tests/fixtures/talk3/*.txt"
   [scenario]="examples/*.yaml tests/fixtures/scenarios/*.yaml"
+  [study_file]="examples/*_study.yaml tests/fixtures/fuzz/study/*"
 )
 targets=("$@")
 ((${#targets[@]})) || targets=(deck_cards deck_compile deck_run results_csv results_json
-                                summary_file movie_file peek_file boundary_file talk3 scenario)
+                                summary_file movie_file peek_file boundary_file talk3 scenario
+                                study_file)
 
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)

@@ -66,6 +66,11 @@ TEST(StudyFile, ErrorsNameTheLineAndKey) {
   EXPECT_EQ(error_of(study_text("  k: {path: contacts.seat_cushion.k1, range: [1, 2]}\n",
                                 "{type: monte_carlo, runs: 0}")),
             "s.yaml:5:35: design.runs: a design with no runs");
+  // A design too large to plan (every run is planned before the first is made).
+  EXPECT_EQ(error_of(study_text("  k: {path: contacts.seat_cushion.k1, range: [1, 2]}\n",
+                                "{type: latin_hypercube, runs: 20000000}")),
+            "s.yaml:5:9: design: the design has 20000000 runs, more than the 10000000 a study "
+            "may have");
   // A unit of another quantity.
   EXPECT_EQ(error_of(study_text("  k: {path: belts.left_shoulder.slack, unit: lb, range: [0, 1]}\n",
                                 "{type: sobol, runs: 2}")),

@@ -8,7 +8,10 @@ namespace hsri3d::study {
 
 namespace {
 
-constexpr std::int64_t kMostRuns = 100'000'000;
+// The most runs a design may have: every run is planned (its values held) before the first is
+// made, so a design beyond this would exhaust the memory rather than the patience (ten million
+// runs of the sample deck take about two days on one core).
+constexpr std::int64_t kMostRuns = 10'000'000;
 
 void need_distributions(const Study& s, const char* design) {
   for (const Parameter& p : s.parameters)
@@ -38,6 +41,12 @@ std::vector<PlannedRun> plan_runs(const Study& s) {
   const Design& d = s.design;
   const auto k = static_cast<int>(s.parameters.size());
   std::vector<PlannedRun> runs;
+  // Saltelli: N base points give N (k + 2) runs.
+  const std::int64_t sampled_runs =
+      d.kind == Design::Kind::Saltelli ? d.runs * (k + 2) : d.runs;
+  if (d.kind != Design::Kind::Grid && d.kind != Design::Kind::Cases && sampled_runs > kMostRuns)
+    throw StudyError(d.where, fmt::format("the design has {} runs, more than the {} a study may have",
+                                          sampled_runs, kMostRuns));
   switch (d.kind) {
     case Design::Kind::Grid: {
       // Full factorial, the first parameter slowest (as nested loops in the file's order).
