@@ -2,8 +2,8 @@
 // The pieces of the Python module hsri3d (docs/python.md), one file each: errors.cpp (the one
 // exception class), input.cpp (read, loads, Scenario, Model), scenario_values.cpp (values changed
 // by the scenario's names, with the reader's checks), result.cpp (a run's results as NumPy
-// arrays, pages, injury dict, files), run.cpp (run, simulate, continue_run, State). A study
-// binding (the study engine's API) would be one more such file with its bind_ function.
+// arrays, pages, injury dict, files), run.cpp (run, simulate, continue_run, State), study.cpp
+// (study, open_study, StudyTable: the study engine's runs and database).
 
 #include <pybind11/pybind11.h>
 
@@ -27,6 +27,7 @@ void bind_input(py::module_& m);
 void bind_scenario_values(py::module_& m);
 void bind_result(py::module_& m);
 void bind_run(py::module_& m);
+void bind_study(py::module_& m);
 
 // Raises hsri3d.Error (errors.cpp): `text` is str(error); the attributes come from the first
 // error of `diagnostics` (every one is in error.diagnostics).

@@ -8,6 +8,7 @@
 #include "hsri3d/model/run_error.h"
 #include "hsri3d/output/movie_file.h"
 #include "hsri3d/output/results_csv.h"
+#include "hsri3d/study/study.h"
 
 namespace hsri3d::python {
 namespace {
@@ -81,6 +82,17 @@ void set_error(const std::string& text, const std::vector<DeckDiagnostic>& diagn
   PyErr_SetObject(error_class.ptr(), e.ptr());
 }
 
+// A study's error as a diagnostic: the study file's line, column and key (its key path).
+DeckDiagnostic study_diagnostic(const study::StudyError& e) {
+  DeckDiagnostic d;
+  d.where.file = e.where().file;
+  d.where.line = e.where().line;
+  d.where.column_begin = e.where().column;
+  d.key = e.where().key;
+  d.message = e.message();
+  return d;
+}
+
 }  // namespace
 
 void raise_error(const std::string& text, const std::vector<DeckDiagnostic>& diagnostics) {
@@ -145,6 +157,8 @@ void bind_errors(py::module_& m) {
       set_error(e.what());
     } catch (const SimulationError& e) {
       set_error(e.what());
+    } catch (const study::StudyError& e) {
+      set_error(e.what(), {study_diagnostic(e)});
     }
   });
 }

@@ -5,7 +5,7 @@ printed pages' units); every channel names its unit (Result.units).
 """
 
 import os
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy
 import numpy.typing
@@ -168,3 +168,40 @@ def simulate(model: Runnable, until: Optional[float] = None, *, deck: int = 1,
 
 def continue_run(state: State, until: Optional[float] = None) -> State:
     """Continues a copy of `state` until `until` (s) or T_max; `state` stays as it was."""
+
+
+class StudyTable:
+    """The table of a study's database, one row per run, as `hsri3d study export` writes it."""
+
+    path: str
+    @property
+    def name(self) -> str: ...
+    @property
+    def design(self) -> str: ...
+    @property
+    def study_file(self) -> str: ...
+    @property
+    def base_file(self) -> str: ...
+    @property
+    def parameters(self) -> List[str]: ...
+    @property
+    def responses(self) -> List[str]: ...
+    @property
+    def units(self) -> Dict[str, str]: ...
+    @property
+    def runs_total(self) -> int: ...
+    @property
+    def summary(self) -> Optional[Dict[str, Any]]: ...
+    def to_numpy(self) -> numpy.ndarray: ...
+    def to_pandas(self) -> Any: ...
+    def __len__(self) -> int: ...
+
+
+def study(study: Union[PathLike, Mapping[str, Any]], *, db: Optional[PathLike] = None,
+          jobs: Optional[int] = None,
+          shard: Union[str, Tuple[int, int], None] = None) -> StudyTable:
+    """Runs a study file or a study dict into its database (resumable); releases the GIL."""
+
+
+def open_study(db: PathLike) -> StudyTable:
+    """The table of an existing study database."""

@@ -27,7 +27,15 @@ struct StudyPlace {
 class StudyError : public std::runtime_error {
  public:
   StudyError(const StudyPlace& where, const std::string& message);
-  explicit StudyError(const std::string& message) : std::runtime_error(message) {}
+  explicit StudyError(const std::string& message)
+      : std::runtime_error(message), message_(message) {}
+  // The place and the message apart (the Python module's hsri3d.Error attributes).
+  const StudyPlace& where() const { return where_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  StudyPlace where_;
+  std::string message_;
 };
 
 // A probability distribution of a parameter (Monte Carlo, Latin hypercube, Sobol, Saltelli):

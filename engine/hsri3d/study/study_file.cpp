@@ -25,7 +25,7 @@ std::string StudyPlace::text() const {
 }
 
 StudyError::StudyError(const StudyPlace& where, const std::string& message)
-    : std::runtime_error(where.text() + ": " + message) {}
+    : std::runtime_error(where.text() + ": " + message), where_(where), message_(message) {}
 
 std::string study_fingerprint(const Study& study) {
   std::uint64_t h = 14695981039346656037ull;
