@@ -48,7 +48,10 @@ StudyTable read_table(const std::string& path) {
 // message names the line of the key at fault), lists of scalars in flow style as the study
 // files write them ("range: [150, 350]").
 void emit(YAML::Emitter& out, py::handle v) {
-  if (py::isinstance<py::dict>(v)) {
+  if (py::hasattr(v, "tolist")) {
+    // A NumPy array or number (np.linspace(...), np.int64(7)) as the Python list or number.
+    emit(out, v.attr("tolist")());
+  } else if (py::isinstance<py::dict>(v)) {
     out << YAML::BeginMap;
     for (auto [key, value] : py::reinterpret_borrow<py::dict>(v)) {
       out << YAML::Key << std::string(py::str(key)) << YAML::Value;
@@ -69,12 +72,17 @@ void emit(YAML::Emitter& out, py::handle v) {
     out << YAML::Null;
   } else if (py::isinstance<py::bool_>(v)) {
     out << (v.cast<bool>() ? "true" : "false");
-  } else if (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)) {
-    out << std::string(py::repr(v));  // repr: the shortest text that reads back as the value
+  } else if (py::isinstance<py::float_>(v)) {
+    // As a plain float (np.float64 is a subclass whose repr may name its type): repr is the
+    // shortest text that reads back as the same double.
+    out << std::string(py::repr(py::float_(v.cast<double>())));
   } else if (py::isinstance<py::str>(v) || py::hasattr(v, "__fspath__")) {
     out << path_of(v);
+  } else if (py::isinstance<py::int_>(v) || py::hasattr(v, "__index__")) {
+    // An int, or a NumPy integer (np.int64: runs, seed), as a plain integer.
+    out << std::string(py::repr(py::reinterpret_steal<py::object>(PyNumber_Index(v.ptr()))));
   } else {
-    // A NumPy number (np.float64) and anything else with a float value.
+    // A NumPy float (np.float32) and anything else with a float value.
     py::object f = py::reinterpret_steal<py::object>(PyNumber_Float(v.ptr()));
     if (!f) throw py::error_already_set();  // not a number: Python's TypeError
     out << std::string(py::repr(f));

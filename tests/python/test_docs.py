@@ -47,3 +47,21 @@ def test_notebook_executes(hsri3d, tmp_path):
     executed = (tmp_path / "python_sweep.ipynb").read_text()
     assert "4140 printed values" in executed
     assert '"output_type": "error"' not in executed
+
+
+def test_study_script_of_the_docs(hsri3d, tmp_path):
+    require_module("pandas", "pandas is not installed (python3-pandas)")
+    text = (SOURCE_DIR / "docs" / "python.md").read_text()
+    section = text.split("## Studies", 1)[1]
+    script = re.search(r"```python\n(.*?)```", section, re.S).group(1)
+    done = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, env=env(),
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    # The database and the study file beside it, as the page says.
+    for name in ("cushion.sqlite", "cushion.study.yaml", "cushion.base.yaml"):
+        assert (tmp_path / name).exists(), name
+    lines = done.stdout.split("\n")
+    assert lines[0].split() == ["cushion_k1", "belt_slack", "hic15"]
+    rows = [[float(x) for x in line.split()] for line in lines[1:] if line.strip()]
+    assert 4 <= len(rows) <= 6  # the runs not stopped by a fatal error
+    assert all(200 <= k <= 300 and 0.2 <= b <= 0.8 and h > 100 for k, b, h in rows)

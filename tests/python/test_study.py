@@ -166,6 +166,23 @@ def test_bad_parameter_path(hsri3d, hsri3d_program, tmp_path):
     assert e.line == open(e.file).read().splitlines().index("  cushion_k1:") + 1
 
 
+def test_dict_of_numpy_numbers(hsri3d, np, dict_study, tmp_path):
+    # Values computed with NumPy (arrays, np.int64, np.float64) are written as the numbers they
+    # are: np.float32(0.2) as the float 0.2 stands for (0.20000000298023224), not as 0.2.
+    study = dict(STUDY_DICT, base=str(SAMPLE_SCENARIO))
+    study["design"] = {"type": "latin_hypercube", "runs": np.int64(6), "seed": np.int64(7)}
+    study["parameters"] = dict(study["parameters"])
+    study["parameters"]["cushion_k1"] = dict(study["parameters"]["cushion_k1"],
+                                             range=np.array([200.0, 300.0]))
+    study["parameters"]["belt_slack"] = dict(study["parameters"]["belt_slack"],
+                                             range=[np.float32(0.2), np.float64(0.8)])
+    t = hsri3d.study(study, db=tmp_path / "n.sqlite")
+    assert "runs: 6\n  seed: 7\n" in open(t.study_file).read()
+    text = open(t.study_file).read()
+    assert "range: [200.0, 300.0]" in text and "range: [0.20000000298023224, 0.8]" in text
+    assert np.array_equal(t.to_numpy()["cushion_k1"], dict_study.to_numpy()["cushion_k1"])
+
+
 def test_dict_errors(hsri3d, tmp_path):
     with pytest.raises(ValueError, match="db="):
         hsri3d.study(dict(STUDY_DICT, base=str(SAMPLE_SCENARIO)))
@@ -195,3 +212,54 @@ def test_a_run_equals_hsri3d_run(hsri3d, file_study):
     hic = [c for c in r.injury["modern"] if c["name"] == "HIC15"]
     assert len(hic) == 1
     assert hic[0]["value"] == pytest.approx(rec["hic15"], rel=1e-12)
+
+
+
+INTERRUPTED = """
+import sys, hsri3d
+print("start", flush=True)
+try:
+    hsri3d.study(STUDY, db=sys.argv[1], jobs=1)
+except KeyboardInterrupt as e:
+    print("interrupted:", e, flush=True)
+"""
+
+
+def recorded_runs(hsri3d, db):
+    try:
+        return int((hsri3d.open_study(db).to_numpy()["status"] != "pending").sum())
+    except hsri3d.Error:  # not made yet
+        return 0
+
+
+def test_ctrl_c_stops_the_study_cleanly(hsri3d, tmp_path):
+    # SIGINT while the study runs (the GIL released): the runs in flight are recorded, no new
+    # one is started, KeyboardInterrupt is raised; the database is whole and the same call goes
+    # on. The signal is sent once the first runs are recorded: 300 runs of some 0.02 s each on
+    # one thread last seconds longer.
+    import os
+    import signal
+    import sys
+    import time
+    study = dict(STUDY_DICT, base=str(SAMPLE_SCENARIO))
+    study["design"] = {"type": "latin_hypercube", "runs": 300, "seed": 7}
+    db = tmp_path / "i.sqlite"
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+        os.path.abspath(p) for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p))
+    child = subprocess.Popen([sys.executable, "-c", f"STUDY = {study!r}\n" + INTERRUPTED,
+                              str(db)], stdout=subprocess.PIPE, text=True, env=env)
+    assert child.stdout.readline() == "start\n"
+    waited = 0.0
+    while recorded_runs(hsri3d, db) == 0 and child.poll() is None and waited < 60:
+        time.sleep(0.05)
+        waited += 0.05
+    child.send_signal(signal.SIGINT)
+    out, _ = child.communicate(timeout=60)
+    assert child.returncode == 0, out
+    assert out == f"interrupted: {db}: interrupted; the same call goes on where the study stopped\n"
+    recorded = recorded_runs(hsri3d, db)
+    assert 0 < recorded < 300
+    t = hsri3d.study(study, db=db, jobs=2)
+    assert t.summary["before"] == recorded
+    assert t.summary["done"] + t.summary["stopped"] + t.summary["failed"] == 300 - recorded
+    assert recorded_runs(hsri3d, db) == 300
