@@ -103,16 +103,6 @@ std::string absolute(const std::string& path) {
   return std::filesystem::absolute(path).lexically_normal().string();
 }
 
-// The database beside `stem` as the command line names it (programs/hsri3d/cmd_study.cpp):
-// study.yaml -> study.sqlite, a shard K of N -> study-KofN.sqlite.
-std::string default_db(const std::string& study_file, Shard shard) {
-  std::filesystem::path p(study_file);
-  p.replace_extension();
-  std::string s = p.string();
-  if (!shard.whole()) s += "-" + std::to_string(shard.k) + "of" + std::to_string(shard.n);
-  return s + ".sqlite";
-}
-
 // The study of a dict: its YAML text written beside the database as <db stem>.study.yaml, a
 // Scenario base as <db stem>.base.yaml (the study engine reads its base from a file, and the
 // database names that file for `hsri3d study report`).
@@ -192,7 +182,7 @@ StudyTable run(const py::object& what, const py::object& db_arg, std::optional<i
     s = study_of_dict(what.cast<py::dict>(), db);
   } else {
     const std::string file = path_of(what);
-    if (db.empty()) db = default_db(file, shard);
+    if (db.empty()) db = study::default_database(file, shard);
     s = study::read_study_file(file);
   }
   const py::module_ threading = py::module_::import("threading");
@@ -348,8 +338,8 @@ base is a file path or an hsri3d.Scenario. A dict is written as the study file's
 <db stem>.study.yaml (a Scenario base to <db stem>.base.yaml) and read by the same reader, with
 the same checks and messages. db: the database (default for a file: as `hsri3d study run`, the
 study file's name with .sqlite; a dict needs one). jobs: threads (None or 0: every core).
-shard: "K/N" or (K, N), the runs K, K+N, ... as --shard. Runs already in the database are not
-run again. Bad input raises hsri3d.Error (file, line, key); Ctrl-C stops the study with every
+shard: "K/N" or (K, N), the K-th of N contiguous slices of the runs, as --shard. Runs
+already in the database are not run again. Bad input raises hsri3d.Error (file, line, key); Ctrl-C stops the study with every
 finished run recorded and raises KeyboardInterrupt. The GIL is released while it runs.)");
   m.def(
       "open_study", [](const py::object& db) { return read_table(path_of(db)); }, py::arg("db"),

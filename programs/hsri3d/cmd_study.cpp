@@ -50,17 +50,9 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-std::string default_db(const std::string& study, Shard shard) {
-  std::filesystem::path p(study);
-  p.replace_extension();
-  std::string s = p.string();
-  if (!shard.whole()) s += "-" + std::to_string(shard.k) + "of" + std::to_string(shard.n);
-  return s + ".sqlite";
-}
-
 void study_run(const std::string& file, std::string db, int jobs, const std::string& shard_text) {
   const Shard shard = shard_text.empty() ? Shard{} : parse_shard(shard_text);
-  if (db.empty()) db = default_db(file, shard);
+  if (db.empty()) db = default_database(file, shard);
   if (jobs < 0) cli::fail("--jobs must be 0 (every core) or more", cli::kExitBadInput);
   if (jobs == 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   PreparedStudy prepared;

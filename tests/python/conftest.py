@@ -40,6 +40,16 @@ def require_module(name, why=None):
         require(False, why or f"the Python module {name} is not installed")
 
 
+def script_env(**extra):
+    """The environment of a Python script run in a folder of its own: the module's folder (of
+    PYTHONPATH) as an absolute path, and `extra`."""
+    e = dict(os.environ)
+    e["PYTHONPATH"] = os.pathsep.join(
+        os.path.abspath(p) for p in e.get("PYTHONPATH", "").split(os.pathsep) if p)
+    e.update(extra)
+    return e
+
+
 @pytest.fixture(scope="session")
 def hsri3d():
     return require_module(

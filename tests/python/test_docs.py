@@ -1,32 +1,31 @@
 """The example script of docs/python.md and the notebook of examples/ run as a user runs them, so
 that they cannot rot."""
 
-import os
 import re
 import subprocess
 import sys
 
-from conftest import SOURCE_DIR, require_module
+from conftest import SOURCE_DIR, require_module, script_env
 
 
 def env():
-    e = dict(os.environ)
-    # The scripts run in a folder of their own: the module's folder as an absolute path.
-    e["PYTHONPATH"] = os.pathsep.join(
-        os.path.abspath(p) for p in e.get("PYTHONPATH", "").split(os.pathsep) if p)
-    e["HSRI3D_SOURCE_DIR"] = str(SOURCE_DIR)
-    e["MPLBACKEND"] = "Agg"
-    return e
+    return script_env(HSRI3D_SOURCE_DIR=str(SOURCE_DIR), MPLBACKEND="Agg")
+
+
+def run_script_of_section(title, folder):
+    """Runs the first Python block of the section `title` of docs/python.md in `folder`."""
+    text = (SOURCE_DIR / "docs" / "python.md").read_text()
+    section = text.split(title, 1)[1]
+    script = re.search(r"```python\n(.*?)```", section, re.S).group(1)
+    done = subprocess.run([sys.executable, "-c", script], cwd=folder, env=env(),
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    return done
 
 
 def test_sweep_script_of_the_docs(hsri3d, tmp_path):
     require_module("matplotlib", "matplotlib is not installed (python3-matplotlib)")
-    text = (SOURCE_DIR / "docs" / "python.md").read_text()
-    section = text.split("## A sweep, plotted", 1)[1]
-    script = re.search(r"```python\n(.*?)```", section, re.S).group(1)
-    done = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, env=env(),
-                          capture_output=True, text=True, timeout=300)
-    assert done.returncode == 0, done.stderr
+    done = run_script_of_section("## A sweep, plotted", tmp_path)
     assert (tmp_path / "belt_slack_sweep.png").stat().st_size > 1000
     peaks = [float(x) for x in re.findall(r"head x up to ([-0-9.]+) in", done.stdout)]
     assert len(peaks) == 5
@@ -51,12 +50,7 @@ def test_notebook_executes(hsri3d, tmp_path):
 
 def test_study_script_of_the_docs(hsri3d, tmp_path):
     require_module("pandas", "pandas is not installed (python3-pandas)")
-    text = (SOURCE_DIR / "docs" / "python.md").read_text()
-    section = text.split("## Studies", 1)[1]
-    script = re.search(r"```python\n(.*?)```", section, re.S).group(1)
-    done = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, env=env(),
-                          capture_output=True, text=True, timeout=300)
-    assert done.returncode == 0, done.stderr
+    done = run_script_of_section("## Studies", tmp_path)
     # The database and the study file beside it, as the page says.
     for name in ("cushion.sqlite", "cushion.study.yaml", "cushion.base.yaml"):
         assert (tmp_path / name).exists(), name

@@ -4,11 +4,14 @@ the command line says them, and one run of the study against hsri3d.run of the s
 
 import csv
 import math
+import signal
 import subprocess
+import sys
+import time
 
 import pytest
 
-from conftest import SAMPLE_SCENARIO, require_module
+from conftest import SAMPLE_SCENARIO, require_module, script_env
 
 # 6 runs of the sample scenario: the seat cushion's stiffness and both shoulder belts' slack.
 # Run 5 stops on the integrator's fatal error (Table 19): a stopped run is in the table too.
@@ -86,6 +89,17 @@ def test_file_study_table(file_study, np):
     stopped = a["status"] == "stopped"
     assert all("FATAL ERROR" in m for m in a["message"][stopped])
     assert np.all(np.isnan(a["hic15"][stopped]))
+
+
+def test_shard(hsri3d, file_study, np):
+    # Shard 2 of 2: the runs 4 to 6, in a database named as `hsri3d study run --shard 2/2`
+    # names it, with the values of the whole study's runs.
+    t = hsri3d.study(file_study.study_file, shard=(2, 2))
+    assert t.path.endswith("s-2of2.sqlite") and t.runs_total == 6
+    a, whole = t.to_numpy(), file_study.to_numpy()
+    assert list(a["run"]) == [4, 5, 6]
+    assert np.array_equal(a["hic15"], whole["hic15"][3:], equal_nan=True)
+    assert hsri3d.study(file_study.study_file, shard="2/2").summary["before"] == 3
 
 
 def test_dict_study_equals_file_study(file_study, dict_study, np):
@@ -237,17 +251,11 @@ def test_ctrl_c_stops_the_study_cleanly(hsri3d, tmp_path):
     # one is started, KeyboardInterrupt is raised; the database is whole and the same call goes
     # on. The signal is sent once the first runs are recorded: 300 runs of some 0.02 s each on
     # one thread last seconds longer.
-    import os
-    import signal
-    import sys
-    import time
     study = dict(STUDY_DICT, base=str(SAMPLE_SCENARIO))
     study["design"] = {"type": "latin_hypercube", "runs": 300, "seed": 7}
     db = tmp_path / "i.sqlite"
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
-        os.path.abspath(p) for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p))
     child = subprocess.Popen([sys.executable, "-c", f"STUDY = {study!r}\n" + INTERRUPTED,
-                              str(db)], stdout=subprocess.PIPE, text=True, env=env)
+                              str(db)], stdout=subprocess.PIPE, text=True, env=script_env())
     assert child.stdout.readline() == "start\n"
     waited = 0.0
     while recorded_runs(hsri3d, db) == 0 and child.poll() is None and waited < 60:

@@ -200,4 +200,12 @@ StudySummary run_study(const PreparedStudy& prepared, const std::string& db_path
   return summary;
 }
 
+std::string default_database(const std::string& study_file, Shard shard) {
+  std::filesystem::path p(study_file);
+  p.replace_extension();
+  std::string s = p.string();
+  if (!shard.whole()) s += "-" + std::to_string(shard.k) + "of" + std::to_string(shard.n);
+  return s + ".sqlite";
+}
+
 }  // namespace hsri3d::study

@@ -65,6 +65,10 @@ RunRecord execute_run(const PreparedStudy& prepared, const PlannedRun& run);
 std::vector<PlannedRun> pending_runs(const PreparedStudy& prepared, const Database& db,
                                      Shard shard);
 
+// The database of a study file unless one is named (`hsri3d study run`, hsri3d.study): beside
+// it, its extension replaced: study.yaml -> study.sqlite, shard K of N -> study-KofN.sqlite.
+std::string default_database(const std::string& study_file, Shard shard);
+
 // Runs every pending run of the study into the database at `db_path` (created when absent).
 StudySummary run_study(const PreparedStudy& prepared, const std::string& db_path,
                        const RunnerOptions& options);
