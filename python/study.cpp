@@ -13,6 +13,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <thread>
@@ -89,7 +90,18 @@ void emit(YAML::Emitter& out, py::handle v) {
   }
 }
 
-void write_replacing(const std::string& path, const std::string& text) {
+// Writes `text` to `path` (through a temporary file) beside the database `db`. A database that
+// exists is of the study whose files are there: a different text is another study's, which is
+// not written over (the database names those files).
+void write_beside(const std::string& db, const std::string& path, const std::string& text) {
+  if (std::filesystem::exists(db) && std::filesystem::exists(path)) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (old == text) return;
+    raise_error(db + ": a database of another study: " + path +
+                " beside it differs from this study's; give another db= or remove the database");
+  }
+
   const std::string temp = path + ".partial";
   {
     std::ofstream out(temp, std::ios::binary);
@@ -118,7 +130,7 @@ study::Study study_of_dict(const py::dict& given, const std::string& db) {
     py::object base = d["base"];
     if (py::isinstance<ScenarioFile>(base)) {
       const std::string base_file = stem.string() + ".base.yaml";
-      write_replacing(base_file, base.cast<const ScenarioFile&>().yaml);
+      write_beside(db, base_file, base.cast<const ScenarioFile&>().yaml);
       d["base"] = absolute(base_file);
     } else if (py::isinstance<py::str>(base) || py::hasattr(base, "__fspath__")) {
       d["base"] = absolute(path_of(base));  // a relative path is the caller's, not the db's
@@ -132,7 +144,7 @@ study::Study study_of_dict(const py::dict& given, const std::string& db) {
   const std::string text = std::string(out.c_str()) + "\n";
   const std::string file = stem.string() + ".study.yaml";
   study::Study s = study::read_study_text(text, file);
-  write_replacing(file, text);  // read first: a study that does not read is not kept
+  write_beside(db, file, text);  // read first: a study that does not read is not kept
   return s;
 }
 

@@ -197,6 +197,19 @@ def test_dict_of_numpy_numbers(hsri3d, np, dict_study, tmp_path):
     assert np.array_equal(t.to_numpy()["cushion_k1"], dict_study.to_numpy()["cushion_k1"])
 
 
+def test_another_study_over_a_database(hsri3d, dict_study):
+    # Another dict with the same db: an error, and the files the database names stay as they were.
+    before = {f: open(f).read() for f in (dict_study.study_file, dict_study.base_file)}
+    other = hsri3d.read(str(SAMPLE_SCENARIO))
+    other.belts["left_shoulder"].slack = 1.0
+    with pytest.raises(hsri3d.Error, match="another study"):
+        hsri3d.study(dict(STUDY_DICT, base=other), db=dict_study.path)
+    changed = dict(STUDY_DICT, base=str(SAMPLE_SCENARIO), name="another")
+    with pytest.raises(hsri3d.Error, match="another study"):
+        hsri3d.study(changed, db=dict_study.path)
+    assert {f: open(f).read() for f in before} == before
+
+
 def test_dict_errors(hsri3d, tmp_path):
     with pytest.raises(ValueError, match="db="):
         hsri3d.study(dict(STUDY_DICT, base=str(SAMPLE_SCENARIO)))
