@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -32,8 +33,16 @@ TEST(Mpi, ThreeRanksEqualOneProcess) {
                                       "time_histories: [head_x_disp]\n"));
   // As root, OpenMPI asks for --allow-run-as-root (docs/studies.md).
   const std::string root = geteuid() == 0 ? " --allow-run-as-root" : "";
-  ASSERT_EQ(hsri3d::test::run_command("mpirun --oversubscribe -np 3" + root + " " + HSRI3D_BINARY +
-                                          " study run " + s + " --db " +
+  // In the sanitizer build, the ranks run without LeakSanitizer: OpenMPI's components are loaded
+  // with dlopen and closed in MPI_Finalize, leaving allocations LeakSanitizer can name no library
+  // for (so no suppression can match them). The same study code is leak-checked in every other
+  // study test; this one is about the ranks' results.
+  const std::string mpirun =
+      std::string(std::getenv("ASAN_OPTIONS") ? "ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" "
+                                              : "") +
+      "mpirun";
+  ASSERT_EQ(hsri3d::test::run_command(mpirun + " --oversubscribe -np 3" + root + " " +
+                                          HSRI3D_BINARY + " study run " + s + " --db " +
                                           (dir / "mpi.sqlite").string() + " 2>&1",
                                       out),
             0)
@@ -58,10 +67,11 @@ TEST(Mpi, ThreeRanksEqualOneProcess) {
   // Bad input is exit code 2 on every rank, and nothing is run.
   std::ofstream(dir / "bad.yaml") << hsri3d::test::sample_study(
       "  m: {path: segments.torso.mass, range: [-1, 1]}\n", "{type: sobol, runs: 4}");
-  EXPECT_EQ(hsri3d::test::run_command("mpirun --oversubscribe -np 3" + root + " " + HSRI3D_BINARY +
-                                          " study run " + (dir / "bad.yaml").string() + " 2>&1",
-                                      out),
-            2)
+  EXPECT_EQ(
+      hsri3d::test::run_command(mpirun + " --oversubscribe -np 3" + root + " " + HSRI3D_BINARY +
+                                    " study run " + (dir / "bad.yaml").string() + " 2>&1",
+                                out),
+      2)
       << out;
   EXPECT_NE(out.find("bad.yaml:4:3: parameters.m"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(dir / "bad.sqlite"));
