@@ -14,14 +14,18 @@ phase "normal tests"
 ctest --test-dir "$root/build" --output-on-failure -j"$jobs"
 phase "sanitizer build"
 # The sanitizer build: unoptimized, without debug information to save build time (reports then
-# name functions, not lines; rebuild with -g to get lines). The kill-safety test (fifty decks
-# killed ten times: file handling, not memory) runs in the normal build only; unoptimized under
-# the sanitizers it alone would take minutes.
+# name functions, not lines; rebuild with -g to get lines). Three tests run in the normal build
+# only, because unoptimized under the sanitizers each alone takes minutes and what they test is
+# file and process handling, not memory: the kill-safety test (fifty decks killed ten times),
+# the study's kill -9 and Ctrl-C resumption (Resume.*), and the run of the report-limits deck
+# converted both ways (2 s of 250 pairs, three times; the deck itself runs under the sanitizers
+# in ReportLimits.*).
 "$root/scripts/build.sh" "$root/build-sanitize" -DHSRI3D_SANITIZE=ON -DHSRI3D_BENCH=OFF \
   -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions="$root/tests/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$root/build-sanitize" --output-on-failure -j"$jobs" -E '^KillSafety\.'
+  ctest --test-dir "$root/build-sanitize" --output-on-failure -j"$jobs" \
+  -E '^KillSafety\.|^Resume\.|EveryDeckRun.*report_limits'
 phase "fuzzing (30 s per target)"
 "$root/scripts/fuzz.sh" 30
 phase "done"
