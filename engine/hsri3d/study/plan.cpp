@@ -42,11 +42,11 @@ std::vector<PlannedRun> plan_runs(const Study& s) {
   const auto k = static_cast<int>(s.parameters.size());
   std::vector<PlannedRun> runs;
   // Saltelli: N base points give N (k + 2) runs.
-  const std::int64_t sampled_runs =
-      d.kind == Design::Kind::Saltelli ? d.runs * (k + 2) : d.runs;
+  const std::int64_t sampled_runs = d.kind == Design::Kind::Saltelli ? d.runs * (k + 2) : d.runs;
   if (d.kind != Design::Kind::Grid && d.kind != Design::Kind::Cases && sampled_runs > kMostRuns)
-    throw StudyError(d.where, fmt::format("the design has {} runs, more than the {} a study may have",
-                                          sampled_runs, kMostRuns));
+    throw StudyError(d.where,
+                     fmt::format("the design has {} runs, more than the {} a study may have",
+                                 sampled_runs, kMostRuns));
   switch (d.kind) {
     case Design::Kind::Grid: {
       // Full factorial, the first parameter slowest (as nested loops in the file's order).
