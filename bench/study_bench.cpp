@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace hsri3d::study;
 
-constexpr int kRuns = 24;
+constexpr int kRuns = 96;
 
 const PreparedStudy& prepared() {
   static const PreparedStudy p = [] {
