@@ -194,6 +194,85 @@ void check_series(const Series& s, const char* what) {
       throw std::invalid_argument(std::string(what) + ": sample times must not decrease");
 }
 
+// An upper bound of HIC for each row r, the candidate windows whose t1 lies in segment r
+// (t1 = t[r] included), so that all of them lie in [t[r], t[r+1] + Lw]. P: the integral of
+// max(a, 0) from t[0] to each sample. The smaller of two bounds.
+std::vector<double> row_bounds(const Pwl& p, const std::vector<double>& P, double Lw) {
+  const std::size_t n = p.n, rows = n - 1;
+  const auto& t = p.t;
+  const auto& a = p.a;
+  std::vector<double> row_bound(rows);
+  // (1) Over the whole reach: e, the first sample at or beyond t[r+1] + Lw (or the last
+  // sample); M, the largest sample value from r to e (a sliding maximum).
+  {
+    std::vector<std::size_t> window{0};  // indices of decreasing values: the sliding maximum
+    std::size_t head = 0, e = 0;
+    for (std::size_t r = 0; r < rows; ++r) {
+      while (e + 1 < n && t[e] < t[r + 1] + Lw) {
+        ++e;
+        while (window.size() > head && a[window.back()] <= a[e]) window.pop_back();
+        window.push_back(e);
+      }
+      while (window[head] < r) ++head;
+      row_bound[r] = window_bound(P[e] - P[r], std::max(a[window[head]], 0.0), 0.0, Lw);
+    }
+  }
+  // (2) By window widths: the widths (0, Lw] are cut into kBands bands [w_k, w_k+1] in
+  // geometric steps. A window of row r with width in band k lies in [t[r], t[r+1] + w_k+1], so
+  // its integral is at most P(t[r+1] + w_k+1) - P(t[r]) (P at the first sample at or beyond
+  // that time bounds it from above), and its HIC at most that to the 2.5 over w_k^1.5; in the
+  // narrowest band, at most w_1 M^2.5. The row's bound is the largest over the bands. Rows that
+  // start long before a peak, whose windows reach the peak only when wide, so get bounds far
+  // below the best window, and are never searched.
+  constexpr int kBands = 24;
+  constexpr double kRatio = 1.189207115002721;  // 2^(1/4)
+  std::array<double, kBands + 1> w{};
+  w[kBands] = Lw;
+  for (int k = kBands; k > 0; --k) w[k - 1] = w[k] / kRatio;
+  w[0] = 0.0;
+  std::array<std::size_t, kBands + 1> idx{};  // first sample at or beyond t[r+1] + w[k]
+  for (std::size_t r = 0; r < rows; ++r) {
+    double bound = 0.0;
+    for (int k = 1; k <= kBands; ++k) {
+      std::size_t& e = idx[k];
+      e = std::max(e, r + 1);
+      while (e + 1 < n && t[e] < t[r + 1] + w[k]) ++e;
+      if (k == 1) {
+        double m = 0.0;  // max(a, 0) over the narrowest band's reach
+        for (std::size_t q = r; q <= e; ++q) m = std::max(m, a[q]);
+        bound = w[1] * pow25(m);
+      } else {
+        bound = std::max(bound, pow25(P[e] - P[r]) / (w[k - 1] * std::sqrt(w[k - 1])));
+      }
+    }
+    row_bound[r] = std::min(row_bound[r], bound);
+  }
+  return row_bound;
+}
+
+// The windows t1 = t[i] - L, t2 = t[i] (family B, second kind), listed by the row of t1: those
+// of row r end at the samples samples[first[r]] .. samples[first[r + 1] - 1].
+struct BackWindows {
+  std::vector<std::size_t> first, samples;
+};
+BackWindows back_windows(const Pwl& p, double L) {
+  const std::size_t n = p.n, rows = n - 1;
+  const auto& t = p.t;
+  BackWindows b;
+  b.first.assign(rows + 1, 0);
+  std::vector<std::size_t> row_of(n, rows);
+  for (std::size_t i = 0; i < n; ++i)
+    if (t[i] - L >= t.front()) row_of[i] = p.segment_of(t[i] - L);
+  for (std::size_t i = 0; i < n; ++i)
+    if (row_of[i] < rows) ++b.first[row_of[i] + 1];
+  for (std::size_t r = 0; r < rows; ++r) b.first[r + 1] += b.first[r];
+  b.samples.resize(b.first[rows]);
+  std::vector<std::size_t> fill(b.first.begin(), b.first.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    if (row_of[i] < rows) b.samples[fill[row_of[i]]++] = i;
+  return b;
+}
+
 }  // namespace
 
 double severity_index(const Series& a_g) {
@@ -229,72 +308,12 @@ HicResult hic(const Series& a_g, double L) {
   std::vector<double> P(n, 0.0);
   for (std::size_t k = 1; k < n; ++k) P[k] = P[k - 1] + positive_area(a[k - 1], a[k], p.h(k - 1));
 
-  // Row r holds every candidate window whose t1 lies in segment r (t1 = t[r] included), so all
-  // its windows lie in [t[r], t[r+1] + Lw]. e[r]: the first sample at or beyond that end (or the
-  // last sample); M: the largest sample value from r to e[r] (a sliding maximum).
   const std::size_t rows = n - 1;
-  std::vector<double> row_bound(rows);
-  {
-    std::vector<std::size_t> window{0};  // indices of decreasing values: the sliding maximum
-    std::size_t head = 0, e = 0;
-    for (std::size_t r = 0; r < rows; ++r) {
-      while (e + 1 < n && t[e] < t[r + 1] + Lw) {
-        ++e;
-        while (window.size() > head && a[window.back()] <= a[e]) window.pop_back();
-        window.push_back(e);
-      }
-      while (window[head] < r) ++head;
-      row_bound[r] = window_bound(P[e] - P[r], std::max(a[window[head]], 0.0), 0.0, Lw);
-    }
-  }
-  // A tighter bound of each row, by window widths: the widths (0, Lw] are cut into kBands bands
-  // [w_k, w_k+1] in geometric steps. A window of row r with width in band k lies in
-  // [t[r], t[r+1] + w_k+1], so its integral is at most P(t[r+1] + w_k+1) - P(t[r]) (P at the
-  // first sample at or beyond that time bounds it from above), and its HIC at most that to the
-  // 2.5 over w_k^1.5; in the narrowest band, at most w_1 M^2.5. The row's bound is the largest
-  // over the bands. Rows that start long before a peak, whose windows reach the peak only when
-  // wide, so get bounds far below the best window, and are never searched.
-  {
-    constexpr int kBands = 24;
-    constexpr double kRatio = 1.189207115002721;  // 2^(1/4)
-    std::array<double, kBands + 1> w{};
-    w[kBands] = Lw;
-    for (int k = kBands; k > 0; --k) w[k - 1] = w[k] / kRatio;
-    w[0] = 0.0;
-    std::array<std::size_t, kBands + 1> idx{};  // first sample at or beyond t[r+1] + w[k]
-    for (std::size_t r = 0; r < rows; ++r) {
-      double m = 0.0;  // max(a, 0) over the reach of the row
-      double bound = 0.0;
-      for (int k = 1; k <= kBands; ++k) {
-        std::size_t& e = idx[k];
-        e = std::max(e, r + 1);
-        while (e + 1 < n && t[e] < t[r + 1] + w[k]) ++e;
-        const double D = P[e] - P[r];
-        if (k == 1) {
-          for (std::size_t q = r; q <= e; ++q) m = std::max(m, a[q]);
-          bound = w[1] * pow25(m);
-        } else {
-          bound = std::max(bound, pow25(D) / (w[k - 1] * std::sqrt(w[k - 1])));
-        }
-      }
-      row_bound[r] = std::min(row_bound[r], bound);
-    }
-  }
+  const std::vector<double> row_bound = row_bounds(p, P, Lw);
 
-  // The windows t1 = t[i] - L, t2 = t[i] (family B, second kind), listed by the row of t1.
-  std::vector<std::size_t> back_first(rows + 1, 0), back_samples;
-  {
-    std::vector<std::size_t> row_of(n, rows);
-    for (std::size_t i = 0; i < n; ++i)
-      if (t[i] - L >= t.front()) row_of[i] = p.segment_of(t[i] - L);
-    for (std::size_t i = 0; i < n; ++i)
-      if (row_of[i] < rows) ++back_first[row_of[i] + 1];
-    for (std::size_t r = 0; r < rows; ++r) back_first[r + 1] += back_first[r];
-    back_samples.resize(back_first[rows]);
-    std::vector<std::size_t> fill(back_first.begin(), back_first.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      if (row_of[i] < rows) back_samples[fill[row_of[i]]++] = i;
-  }
+  const BackWindows back = back_windows(p, L);
+  const auto& back_first = back.first;
+  const auto& back_samples = back.samples;
 
   // Rows in decreasing order of their bound: once a row's bound is below the best window found,
   // so are all that follow. The bound is rigorous for the exact signal; the margin covers the

@@ -30,21 +30,25 @@ std::string exact_zero(double value, bool with_decimal) {
   return s;
 }
 
+// printf's %.*f (fixed) or %.*e (scientific) of a finite value, by std::to_chars: the same text
+// (correctly rounded), without the locale and format parsing (tests/output/number_format_test.cpp
+// compares the two); printf itself where the digits would not fit the buffer.
+std::string printed_digits(double value, std::chars_format format, int precision) {
+  char buf[512];
+  const auto r = std::to_chars(buf, buf + sizeof buf, value, format, precision);
+  if (r.ec == std::errc{}) return std::string(buf, r.ptr);
+  std::snprintf(buf, sizeof buf, format == std::chars_format::fixed ? "%.*f" : "%.*e", precision,
+                value);
+  return buf;
+}
+
 }  // namespace
 
 std::string format_fixed(double value, int decimals) {
   if (auto s = non_finite(value)) return *s;
   if (decimals < 0) decimals = 0;
   if (value == 0.0) return exact_zero(value, decimals > 0);
-  // std::to_chars writes what printf's %.*f writes (correctly rounded), without the locale and
-  // format parsing (tests/output/number_format_test.cpp compares the two).
-  char buf[512];
-  const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed, decimals);
-  std::string s(buf, r.ec == std::errc{} ? r.ptr : buf);
-  if (r.ec != std::errc{}) {
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-    s = buf;
-  }
+  std::string s = printed_digits(value, std::chars_format::fixed, decimals);
   if (decimals == 0) s += '.';  // FORTRAN F10.0 writes the point: "38."
   return s;
 }
@@ -55,14 +59,7 @@ std::string format_exponent(double value, int digits, ExponentSign sign, char le
   if (value == 0.0) return exact_zero(value, true);
   // d.ddde+XX from the C library (which carries the rounding into the exponent), rewritten as
   // the FORTRAN 0.dddd mantissa with the exponent one higher.
-  char buf[64];
-  const auto r =
-      std::to_chars(buf, buf + sizeof buf, value, std::chars_format::scientific, digits - 1);
-  std::string s(buf, r.ec == std::errc{} ? r.ptr : buf);
-  if (r.ec != std::errc{}) {
-    std::snprintf(buf, sizeof buf, "%.*e", digits - 1, value);
-    s = buf;
-  }
+  const std::string s = printed_digits(value, std::chars_format::scientific, digits - 1);
   const std::size_t e = s.find('e');
   const bool negative = s[0] == '-';
   std::string mantissa;

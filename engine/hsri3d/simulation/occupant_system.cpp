@@ -11,7 +11,6 @@ State State::initial(const ThreeSegmentOccupant& occupant) {
   State s;
   s.occupant.memory = occupant.initial_memory();
   s.occupant.memory_before = s.occupant.memory;
-  occupant.reserve(s.occupant.established);
   return s;
 }
 
