@@ -111,6 +111,13 @@ foreach(part ${HSRI3D_PARTS})
     target_link_libraries(hsri3d_${part} ${scope} hsri3d_${dep})
   endforeach()
 endforeach()
+# The run's hot path (the occupant's right-hand side and the integrators) is compiled with -O3
+# in optimized builds whatever the build's own level (scripts/build.sh uses -O2 to build
+# faster): it vectorizes the 3-vector and 12 x 12 arithmetic and unrolls the small fixed loops.
+# -O3 does not reassociate floating point, so results are the same (docs/performance.md).
+foreach(part mechanics integration simulation)
+  target_compile_options(hsri3d_${part} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
+endforeach()
 get_target_property(picture_kind hsri3d_picture TYPE)
 if(picture_kind STREQUAL "INTERFACE_LIBRARY")
   target_link_libraries(hsri3d_picture INTERFACE PkgConfig::CAIRO GIF::GIF)

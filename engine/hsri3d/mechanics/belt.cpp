@@ -35,7 +35,8 @@ void add_belt_forces(const Model& m, const ForceContext& ctx,
     if (!b.used) continue;
     st.used = true;
     st.anchor = ctx.vehicle.point(b.anchor_v);
-    const PointKinematics p = ctx.body.point(Segment::Torso, b.attachment_b);
+    // The attachment's position and velocity; its Jacobian is not formed (Q below is J^T F).
+    const BodyKinematics::Motion p = ctx.body.motion(Segment::Torso, b.attachment_b);
     st.attachment = p.position;
     const Vec3 d = p.position - st.anchor;
     st.length = d.norm();
@@ -52,7 +53,8 @@ void add_belt_forces(const Model& m, const ForceContext& ctx,
     if (r.negative_permanent_deformation) negative_set_warnings.push_back(n + 1);
     st.force = r.force;
     // The belt pulls the attachment toward the anchor: Q = -F d l / d z, d l / dz = u^T J (2.6.6).
-    QB.noalias() -= st.force * (p.jacobian.transpose() * u);
+    if (st.force != 0.0)
+      ctx.body.add_generalized_force(Segment::Torso, b.attachment_b, -st.force * u, QB);
     if (dbg && dbg->on(1, 1))
       dbg->line(1, n + 1,
                 {p.position.x(), p.position.y(), p.position.z(), st.anchor.x(), st.anchor.y(),
@@ -62,10 +64,13 @@ void add_belt_forces(const Model& m, const ForceContext& ctx,
       const Vec3 dd = p.velocity - ctx.vehicle.point_velocity(st.anchor);
       dbg->line(1, n + 1, {d.x(), d.y(), d.z(), dd.x(), dd.y(), dd.z()});
     }
-    const Vec12 lever = p.jacobian.transpose() * u;  // d l / d z (2.6.6)
-    if (dbg && dbg->on(1, 3)) dbg->line(1, n + 1, lever.data(), kDof);
-    if (dbg && dbg->on(2, 1)) dbg->line(2, n + 1, {st.deflection, st.rate, st.force});
-    if (dbg && dbg->on(2, 3)) dbg->line(2, n + 1, lever.data(), 6);  // PDB(J,1..6)
+    if (dbg) {
+      const Vec12 lever =  // d l / d z (2.6.6)
+          ctx.body.point(Segment::Torso, b.attachment_b).jacobian.transpose() * u;
+      if (dbg->on(1, 3)) dbg->line(1, n + 1, lever.data(), kDof);
+      if (dbg->on(2, 1)) dbg->line(2, n + 1, {st.deflection, st.rate, st.force});
+      if (dbg->on(2, 3)) dbg->line(2, n + 1, lever.data(), 6);  // PDB(J,1..6)
+    }
   }
   Q += QB;
   if (dbg && dbg->on(2, 2)) dbg->line(2, -1, QB.data(), kDof);

@@ -1,5 +1,7 @@
 #include "hsri3d/mechanics/body.h"
 
+#include <array>
+
 namespace hsri3d {
 
 BodyGeometry BodyGeometry::from(const Model& m) {
@@ -22,18 +24,47 @@ BodyKinematics::BodyKinematics(const BodyGeometry& g, const Vec12& z, const Vec1
     : g_(g), z_(z), zd_(zd) {
   for (int s = 0; s < kSegments; ++s) {
     const int i = 3 + 3 * s;
-    const Vec3 angles = z.segment<3>(i);
     const Vec3 rates = zd.segment<3>(i);
     SegmentFrame& f = frames_[s];
-    f.euler = euler_frame(angles);
+    set_euler_frame(z[i], z[i + 1], z[i + 2], f.euler);
     f.alpha = f.euler.E * rates;
     f.omega = f.euler.A.transpose() * f.alpha;
     f.alpha_bias = euler_rate_bias(f.euler, rates);
     f.omega_bias = f.euler.A.transpose() * f.alpha_bias;
   }
-  cg_[0] = chain_point(Segment::Torso);
-  cg_[1] = chain_point(Segment::Head);
-  cg_[2] = chain_point(Segment::Legs);
+  // (2.3.9): the torso c.g. is R1 itself; the head and legs c.g.s are R1 plus one vector fixed
+  // in the torso and one fixed in their own segment, each along one segment axis.
+  PointKinematics& torso = cg_[0];
+  torso.position = z_.head<3>();
+  torso.jacobian.setZero();
+  torso.jacobian.block<3, 3>(0, 0).setIdentity();
+  torso.velocity = zd_.head<3>();
+  torso.bias_acceleration.setZero();
+  cg_[1] = torso;
+  add_axis_term(cg_[1], Segment::Torso, 2, -g_.rho1);
+  add_axis_term(cg_[1], Segment::Head, 2, -g_.rho2);
+  cg_[2] = torso;
+  add_axis_term(cg_[2], Segment::Torso, 2, g_.rho3);
+  add_axis_term(cg_[2], Segment::Legs, 0, g_.rho4);
+  // velocity = J zd over the columns J has: translation, torso angles, own angles
+  for (const Segment s : {Segment::Head, Segment::Legs}) {
+    PointKinematics& p = cg_[static_cast<int>(s)];
+    const int own = angle_index(s);
+    p.velocity = zd_.head<3>() + p.jacobian.middleCols<3>(3) * zd_.segment<3>(3) +
+                 p.jacobian.middleCols<3>(own) * zd_.segment<3>(own);
+  }
+}
+
+void BodyKinematics::add_axis_term(PointKinematics& p, Segment k, int axis, double length) const {
+  // add_term for w_b = length * (unit vector `axis`): A_k^T w is `length` times row `axis` of A_k
+  // and the Jacobian columns are `length` times that row of dA_k/dangle (the same numbers as the
+  // general product, whose other terms are exact zeros).
+  const SegmentFrame& f = frames_[static_cast<int>(k)];
+  const Vec3 r = length * f.euler.A.row(axis).transpose();
+  p.position += r;
+  const int c = angle_index(k);
+  for (int j = 0; j < 3; ++j) p.jacobian.col(c + j) += length * f.euler.dA[j].row(axis).transpose();
+  p.bias_acceleration += f.omega_bias.cross(r) + f.omega.cross(f.omega.cross(r));
 }
 
 void BodyKinematics::add_term(PointKinematics& p, Segment k, const Vec3& w_b) const {
@@ -48,7 +79,7 @@ void BodyKinematics::add_term(PointKinematics& p, Segment k, const Vec3& w_b) co
 }
 
 PointKinematics BodyKinematics::point(Segment s, const Vec3& r_b) const {
-  // The c.g.'s terms are added in the same order as chain_point() adds them, so the result is
+  // The c.g.'s terms are added in the same order as the constructor adds them, so the result is
   // the same as building the chain again with r_b at its end.
   PointKinematics p = cg_[static_cast<int>(s)];
   if (!r_b.isZero(0.0)) {
@@ -60,32 +91,20 @@ PointKinematics BodyKinematics::point(Segment s, const Vec3& r_b) const {
 
 void BodyKinematics::add_generalized_force(Segment s, const Vec3& r_b, const Vec3& F,
                                            Vec12& Q) const {
+  // J = (the c.g.'s Jacobian) + (the term of r_b in the segment's own angle columns). The c.g.'s
+  // Jacobian has the identity in the translation columns and, for the head and the legs, the
+  // torso's angle columns and their own (2.3.9); its other columns are zero.
   const int i = static_cast<int>(s);
-  Q.noalias() += cg_[i].jacobian.transpose() * F;
-  const SegmentFrame& f = frames_[i];
+  const Jac& J = cg_[i].jacobian;
   const int c = angle_index(s);
+  Q.head<3>() += F;
+  if (s != Segment::Torso)
+    for (int k = 0; k < 3; ++k) {
+      Q[3 + k] += J.col(3 + k).dot(F);
+      Q[c + k] += J.col(c + k).dot(F);
+    }
+  const SegmentFrame& f = frames_[i];
   for (int j = 0; j < 3; ++j) Q[c + j] += (f.euler.dA[j].transpose() * r_b).dot(F);
-}
-
-PointKinematics BodyKinematics::chain_point(Segment s) const {
-  PointKinematics p;
-  p.position = z_.head<3>();
-  p.jacobian.block<3, 3>(0, 0).setIdentity();
-  // (2.3.9): the chain from the torso c.g. to the segment's c.g.
-  switch (s) {
-    case Segment::Torso:
-      break;
-    case Segment::Head:
-      add_term(p, Segment::Torso, Vec3(0, 0, -g_.rho1));
-      add_term(p, Segment::Head, Vec3(0, 0, -g_.rho2));
-      break;
-    case Segment::Legs:
-      add_term(p, Segment::Torso, Vec3(0, 0, g_.rho3));
-      add_term(p, Segment::Legs, Vec3(g_.rho4, 0, 0));
-      break;
-  }
-  p.velocity = p.jacobian * zd_;
-  return p;
 }
 
 Vec3 BodyKinematics::neck() const {
@@ -96,53 +115,53 @@ Vec3 BodyKinematics::hip() const {
   return z_.head<3>() + to_inertial(Segment::Torso, Vec3(0, 0, g_.rho3));
 }
 
-namespace {
-
-// The columns of z a segment's c.g. depends on (2.3.9): the torso position and angles, and the
-// segment's own angles (head, legs). The other columns of its Jacobian are zero.
-struct Columns {
-  std::array<int, 9> index{};
-  int count = 0;
-};
-Columns cg_columns(Segment s) {
-  Columns c;
-  for (int i = 0; i < 6; ++i) c.index[c.count++] = i;
-  if (s != Segment::Torso)
-    for (int j = 0; j < 3; ++j) c.index[c.count++] = angle_index(s) + j;
-  return c;
-}
-
-}  // namespace
-
 void mass_matrix_and_velocity_terms(const BodyKinematics& k, Mat12& M, Vec12& QT) {
   M.setZero();
   QT.setZero();
   const BodyGeometry& g = k.geometry();
-  for (int s = 0; s < kSegments; ++s) {
+  // Translational part of T (2.3.7): m J^T J and -m J^T b over the columns J has. Every c.g.'s
+  // Jacobian starts with the identity (2.3.9); the torso c.g. is R1 and has no other column; the
+  // head and legs c.g.s have the torso's angle columns and their own. The entries with a
+  // translation column are m and m J(i, c), the products with the unit columns written out
+  // (the same numbers: the other terms of those dot products are exact zeros).
+  // Rotational part of T (2.3.4), alpha = E * rates, added after the segment's translational
+  // part (the torso's has no angle column).
+  auto add_rotational = [&](int s) {
+    const SegmentFrame& f = k.frame(static_cast<Segment>(s));
+    const Mat3 I = g.inertia[s].asDiagonal();
+    const int a = angle_index(static_cast<Segment>(s));
+    M.block<3, 3>(a, a).noalias() += f.euler.E.transpose() * I * f.euler.E;
+    const Vec3 euler_eq = I * f.alpha_bias + f.alpha.cross(I * f.alpha);
+    QT.segment<3>(a).noalias() -= f.euler.E.transpose() * euler_eq;
+  };
+  for (int i = 0; i < 3; ++i) M(i, i) = g.mass[0] + g.mass[1] + g.mass[2];
+  add_rotational(0);
+  for (int s = 1; s < kSegments; ++s) {
     const Segment seg = static_cast<Segment>(s);
     const PointKinematics& c = k.cg(seg);
     const double m = g.mass[s];
-    // translational part of T (2.3.7): m J^T J and -m J^T b over the columns J has (a product
-    // of the 3 x 12 Jacobian with itself would be mostly zeros).
-    const Columns cols = cg_columns(seg);
-    for (int a = 0; a < cols.count; ++a) {
-      const int i = cols.index[a];
+    const int own = angle_index(seg);
+    const std::array<int, 6> cols = {3, 4, 5, own, own + 1, own + 2};
+    for (int i = 0; i < 3; ++i) {
+      for (int col : cols) {
+        const double v = m * c.jacobian(i, col);
+        M(i, col) += v;
+        M(col, i) += v;
+      }
+      QT[i] -= m * c.bias_acceleration[i];
+    }
+    for (int a = 0; a < 6; ++a) {
+      const int i = cols[a];
       const Vec3 ji = m * c.jacobian.col(i);
       for (int b = 0; b <= a; ++b) {
-        const int j = cols.index[b];
+        const int j = cols[b];
         const double v = ji.dot(c.jacobian.col(j));
         M(i, j) += v;
         if (i != j) M(j, i) += v;
       }
       QT[i] -= ji.dot(c.bias_acceleration);
     }
-    // rotational part of T (2.3.4): alpha = E * rates
-    const SegmentFrame& f = k.frame(seg);
-    const Mat3 I = g.inertia[s].asDiagonal();
-    const int a = angle_index(seg);
-    M.block<3, 3>(a, a).noalias() += f.euler.E.transpose() * I * f.euler.E;
-    const Vec3 euler_eq = I * f.alpha_bias + f.alpha.cross(I * f.alpha);
-    QT.segment<3>(a).noalias() -= f.euler.E.transpose() * euler_eq;
+    add_rotational(s);
   }
 }
 

@@ -108,7 +108,7 @@ class BodyKinematics {
 
  private:
   void add_term(PointKinematics& p, Segment k, const Vec3& w_b) const;
-  PointKinematics chain_point(Segment s) const;
+  void add_axis_term(PointKinematics& p, Segment k, int axis, double length) const;
 
   const BodyGeometry& g_;
   Vec12 z_, zd_;

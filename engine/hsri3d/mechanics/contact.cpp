@@ -60,19 +60,15 @@ SurfacePlacement place_surface(const ContactSurface& c, const VehicleState& v, d
   s.normal = AT * nv;
   s.edge1 = AT * e1v;
   s.edge2 = AT * e2v;
+  s.g11 = s.edge1.squaredNorm();
+  s.g12 = s.edge1.dot(s.edge2);
+  s.g22 = s.edge2.squaredNorm();
+  s.det = s.g11 * s.g22 - s.g12 * s.g12;
+  s.side1 = std::sqrt(s.g11);
+  s.side2 = std::sqrt(s.g22);
+  s.corners_move = false;
+  for (const Vec3& r : s.corner_rates_v) s.corners_move = s.corners_move || !r.isZero(0.0);
   return s;
-}
-
-double edge_effectiveness(double X, double Y, double lambda) {
-  // (2.5.2): linear ramps of half-width lambda around each edge of the unit square.
-  auto ramp = [lambda](double u) {
-    if (u <= -lambda) return 0.0;
-    if (u < lambda) return 0.5 + 0.5 * u / lambda;
-    if (u <= 1.0 - lambda) return 1.0;
-    if (u < 1.0 + lambda) return 0.5 + 0.5 * (1.0 - u) / lambda;
-    return 0.0;
-  };
-  return ramp(X) * ramp(Y);
 }
 
 ContactPairs ContactPairs::of(const Model& m) {
@@ -193,20 +189,21 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
 
       // Surface coordinates (X, Y) of the point's projection, oblique axes along the edges.
       const Vec3 d = p.position - s.corners[0];
-      const double g11 = s.edge1.squaredNorm(), g12 = s.edge1.dot(s.edge2),
-                   g22 = s.edge2.squaredNorm();
       const double b1 = s.edge1.dot(d), b2 = s.edge2.dot(d);
-      const double det = g11 * g22 - g12 * g12;
-      const double X = det != 0.0 ? (g22 * b1 - g12 * b2) / det : 0.0;
-      const double Y = det != 0.0 ? (g11 * b2 - g12 * b1) / det : 0.0;
+      const double X = s.det != 0.0 ? (s.g22 * b1 - s.g12 * b2) / s.det : 0.0;
+      const double Y = s.det != 0.0 ? (s.g11 * b2 - s.g12 * b1) / s.det : 0.0;
       const double effectiveness = edge_effectiveness(X, Y, c.edge_constant);
 
       // Deflection rate (2.5.23): the body point's velocity against the surface's at that
-      // point (vehicle motion plus corner motion at the same surface coordinates).
+      // point (vehicle motion plus corner motion at the same surface coordinates; a surface
+      // whose corners stay put relative to the vehicle moves with it alone).
       const auto& rv = s.corner_rates_v;
-      const Vec3 rel_v = rv[0] + X * (rv[1] - rv[0]) + Y * (rv[2] - rv[0]);
-      const Vec3 surface_velocity =
-          ctx.vehicle.point_velocity(p.position) + ctx.vehicle.frame.A.transpose() * rel_v;
+      Vec3 surface_velocity = ctx.vehicle.point_velocity(p.position);
+      Vec3 rel_v = Vec3::Zero();
+      if (s.corners_move) {
+        rel_v = rv[0] + X * (rv[1] - rv[0]) + Y * (rv[2] - rv[0]);
+        surface_velocity += ctx.vehicle.frame.A.transpose() * rel_v;
+      }
       const double delta_dot = -s.normal.dot(p.velocity - surface_velocity);
       if (dbg && dbg->on(5, 3)) {
         // DDC: vehicle contribution to the rate; DMC: the point's velocity; DDS: surface motion
@@ -242,20 +239,19 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
       }
       out.ellipsoid_force[e] += force;
 
-      InteractionState is;
+      InteractionState& is = out.interactions.emplace_back();
       is.ellipsoid = e + 1;
       is.contact = k + 1;
       is.force = force;
       is.deflection = delta;
       is.rate = delta_dot;
       // Printed impact coordinates: surface coordinates times the side lengths (inches).
-      is.impact_x = X * std::sqrt(g11);
-      is.impact_y = Y * std::sqrt(g22);
+      is.impact_x = X * s.side1;
+      is.impact_y = Y * s.side2;
       is.effectiveness = effectiveness;
       is.producing_force = force > 0.0;
       is.point = p.position;
       is.normal = s.normal;
-      out.interactions.push_back(is);
       if (dbg && dbg->on(7, 1))
         dbg->line(7, 100 * (e + 1) + k + 1, {delta, delta_dot, force, X, Y, effectiveness});
     }

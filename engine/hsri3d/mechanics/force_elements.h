@@ -34,6 +34,12 @@ struct SurfacePlacement {
   std::array<Vec3, 3> corner_rates_v;  // corner velocities relative to the vehicle (vehicle comps)
   Vec3 normal = Vec3::Zero();          // unit normal toward the front side, inertial
   Vec3 edge1 = Vec3::Zero(), edge2 = Vec3::Zero();  // Point 2 - Point 1, Point 3 - Point 1
+  // What every pair with this surface needs, found once per placement: the metric of the oblique
+  // surface axes (g11 = |edge1|^2, g12 = edge1 . edge2, g22 = |edge2|^2, det = g11 g22 - g12^2),
+  // the side lengths, and whether any corner moves relative to the vehicle.
+  double g11 = 0.0, g12 = 0.0, g22 = 0.0, det = 0.0;
+  double side1 = 0.0, side2 = 0.0;  // in
+  bool corners_move = false;
 };
 
 // Corner positions (vehicle components) and rates at t. The rate is a step function between
@@ -44,8 +50,18 @@ void corner_motion(const ContactSurface& c, double t, std::array<Vec3, 3>& corne
 
 SurfacePlacement place_surface(const ContactSurface& c, const VehicleState& v, double t);
 
-// Edge-effectiveness factor (2.5.1)-(2.5.2) at surface coordinates (X, Y) (unit square).
-double edge_effectiveness(double X, double Y, double lambda);
+// Edge-effectiveness factor (2.5.1)-(2.5.2) at surface coordinates (X, Y) (unit square): linear
+// ramps of half-width lambda around each edge. Inline: every pair touching its plane needs it.
+inline double edge_ramp(double u, double lambda) {
+  if (u <= -lambda) return 0.0;
+  if (u < lambda) return 0.5 + 0.5 * u / lambda;
+  if (u <= 1.0 - lambda) return 1.0;
+  if (u < 1.0 + lambda) return 0.5 + 0.5 * (1.0 - u) / lambda;
+  return 0.0;
+}
+inline double edge_effectiveness(double X, double Y, double lambda) {
+  return edge_ramp(X, lambda) * edge_ramp(Y, lambda);
+}
 
 struct InteractionMemory {
   LoadDeflectionMemory law;

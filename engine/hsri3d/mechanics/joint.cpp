@@ -8,25 +8,35 @@ namespace hsri3d {
 
 RelativeAngles relative_angles(const BodyKinematics& body, Segment i) {
   // (2.7.5): e_i = A_i A_1^T e_1; the relative yaw, pitch, roll are the Euler angles of
-  // R = A_i A_1^T (2.7.6)-(2.7.12).
+  // R = A_i A_1^T (2.7.6)-(2.7.12). They and their lever arms use five elements of R and of its
+  // derivatives, (0,0) (0,1) (0,2) (1,2) (2,2); element (a, b) of P Q^T is row a of P dotted
+  // with row b of Q, so only those five are formed.
   const EulerFrame& f1 = body.frame(Segment::Torso).euler;
   const EulerFrame& fi = body.frame(i).euler;
-  const Mat3 R = fi.A * f1.A.transpose();
+  struct Five {
+    double r00, r01, r02, r12, r22;
+  };
+  auto five = [](const Mat3& P, const Mat3& Q) {
+    return Five{P.row(0).dot(Q.row(0)), P.row(0).dot(Q.row(1)), P.row(0).dot(Q.row(2)),
+                P.row(1).dot(Q.row(2)), P.row(2).dot(Q.row(2))};
+  };
+  const Five R = five(fi.A, f1.A);
   RelativeAngles ra;
-  ra.angles = euler_angles(R);
+  ra.angles = Vec3(std::atan2(R.r01, R.r00), std::asin(std::clamp(-R.r02, -1.0, 1.0)),
+                   std::atan2(R.r12, R.r22));
   ra.lever_arms.setZero();
   // Lever arms (2.7.15)-(2.7.17) by the chain rule on the three matrix elements used.
-  const double a = R(0, 0) * R(0, 0) + R(0, 1) * R(0, 1);
-  const double c = R(1, 2) * R(1, 2) + R(2, 2) * R(2, 2);
-  const double sp = std::sqrt(std::max(1e-300, 1.0 - R(0, 2) * R(0, 2)));
-  auto add = [&](int col, const Mat3& dR) {
-    ra.lever_arms(0, col) = (R(0, 0) * dR(0, 1) - R(0, 1) * dR(0, 0)) / a;
-    ra.lever_arms(1, col) = -dR(0, 2) / sp;
-    ra.lever_arms(2, col) = (R(2, 2) * dR(1, 2) - R(1, 2) * dR(2, 2)) / c;
+  const double a = R.r00 * R.r00 + R.r01 * R.r01;
+  const double c = R.r12 * R.r12 + R.r22 * R.r22;
+  const double sp = std::sqrt(std::max(1e-300, 1.0 - R.r02 * R.r02));
+  auto add = [&](int col, const Five& dR) {
+    ra.lever_arms(0, col) = (R.r00 * dR.r01 - R.r01 * dR.r00) / a;
+    ra.lever_arms(1, col) = -dR.r02 / sp;
+    ra.lever_arms(2, col) = (R.r22 * dR.r12 - R.r12 * dR.r22) / c;
   };
   for (int j = 0; j < 3; ++j) {
-    add(angle_index(Segment::Torso) + j, fi.A * f1.dA[j].transpose());
-    add(angle_index(i) + j, fi.dA[j] * f1.A.transpose());
+    add(angle_index(Segment::Torso) + j, five(fi.A, f1.dA[j]));
+    add(angle_index(i) + j, five(fi.dA[j], f1.A));
   }
   return ra;
 }
@@ -52,7 +62,10 @@ void add_joint_forces(const Model& m, const ForceContext& ctx,
   for (int j = 0; j < 2; ++j) {
     const JointProperties& p = m.joints[j];
     const RelativeAngles ra = relative_angles(ctx.body, seg[j]);
-    const Vec3 rates = ra.lever_arms * ctx.body.zd();
+    // The lever arms have two blocks of columns: the torso's angles and the segment's own.
+    const int own = angle_index(seg[j]);
+    const Vec3 rates = ra.lever_arms.middleCols<3>(3) * ctx.body.zd().segment<3>(3) +
+                       ra.lever_arms.middleCols<3>(own) * ctx.body.zd().segment<3>(own);
     JointState& st = out[j];
     st.relative_angles = ra.angles;
     st.relative_rates = rates;
@@ -91,7 +104,8 @@ void add_joint_forces(const Model& m, const ForceContext& ctx,
     }
     // Q_J = sum of restoring moments times lever arms (2.4.9).
     const Vec3 total = st.elastic_moment + st.stop_moment;
-    QJ.noalias() += ra.lever_arms.transpose() * total;
+    QJ.segment<3>(3).noalias() += ra.lever_arms.middleCols<3>(3).transpose() * total;
+    QJ.segment<3>(own).noalias() += ra.lever_arms.middleCols<3>(own).transpose() * total;
     if (dbg && dbg->on(4, 1))
       dbg->line(4, j + 1,
                 {ra.angles[0], rates[0], st.elastic_moment[0], st.stop_moment[0], ra.angles[1],

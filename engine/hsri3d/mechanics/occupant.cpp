@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "hsri3d/model/run_error.h"
@@ -11,34 +12,59 @@ namespace hsri3d {
 
 namespace {
 
-// m zdd = Q for the symmetric positive definite 12 x 12 mass matrix: Cholesky m = L L^T in place
-// (the lower triangle), then the two triangular solves; loops of fixed length, no allocation,
-// no blocking (for this size Eigen's LLT spends most of its time choosing a kernel). False when
-// a pivot is not positive (or not a number): the matrix is not positive definite.
-bool solve_positive_definite(Mat12 m, const Vec12& q, Vec12& x) {
+// m zdd = Q for the symmetric positive definite 12 x 12 mass matrix, by Cholesky m = L L^T.
+// The head's and the legs' angles do not couple (their block of m is zero: no kinetic energy
+// term has both), so the coordinates are taken in the order head angles, legs angles, torso
+// position and angles: then L keeps that zero block (no fill-in), and each row's sums start at
+// its first nonzero column (a skyline). Loops of fixed length over a plain array, no allocation.
+// The loops are unrolled whole (their bounds are constants once unrolled), which halves the
+// work of index and loop bookkeeping at this size. False when a pivot is not positive (or not a
+// number): the matrix is not positive definite.
+bool solve_positive_definite(const Mat12& m, const Vec12& q, Vec12& x) {
   constexpr int n = kDof;
+  // order[k]: the coordinate in place k; first[k]: the first column of row k that may be nonzero
+  static constexpr std::array<int, n> order = {6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5};
+  static constexpr std::array<int, n> first = {0, 0, 0, 3, 3, 3, 0, 0, 0, 0, 0, 0};
+  double L[n][n];  // row-major lower triangle
+#pragma GCC unroll 12
   for (int j = 0; j < n; ++j) {
-    double d = m(j, j);
-    for (int k = 0; k < j; ++k) d -= m(j, k) * m(j, k);
+    const int cj = order[j];
+    double d = m(cj, cj);
+#pragma GCC unroll 12
+    for (int k = first[j]; k < j; ++k) d -= L[j][k] * L[j][k];
     if (!(d > 0.0)) return false;
     d = std::sqrt(d);
-    m(j, j) = d;
+    L[j][j] = d;
+#pragma GCC unroll 12
     for (int i = j + 1; i < n; ++i) {
-      double s = m(i, j);
-      for (int k = 0; k < j; ++k) s -= m(i, k) * m(j, k);
-      m(i, j) = s / d;
+      if (first[i] > j) {
+        L[i][j] = 0.0;
+        continue;
+      }
+      double s = m(order[i], cj);
+#pragma GCC unroll 12
+      for (int k = std::max(first[i], first[j]); k < j; ++k) s -= L[i][k] * L[j][k];
+      L[i][j] = s / d;
     }
   }
+  double y[n];
+#pragma GCC unroll 12
   for (int i = 0; i < n; ++i) {  // L y = q
-    double s = q[i];
-    for (int k = 0; k < i; ++k) s -= m(i, k) * x[k];
-    x[i] = s / m(i, i);
+    double s = q[order[i]];
+#pragma GCC unroll 12
+    for (int k = first[i]; k < i; ++k) s -= L[i][k] * y[k];
+    y[i] = s / L[i][i];
   }
+#pragma GCC unroll 12
   for (int i = n - 1; i >= 0; --i) {  // L^T x = y
-    double s = x[i];
-    for (int k = i + 1; k < n; ++k) s -= m(k, i) * x[k];
-    x[i] = s / m(i, i);
+    double s = y[i];
+#pragma GCC unroll 12
+    for (int k = i + 1; k < n; ++k)
+      if (first[k] <= i) s -= L[k][i] * y[k];
+    y[i] = s / L[i][i];
   }
+#pragma GCC unroll 12
+  for (int i = 0; i < n; ++i) x[order[i]] = y[i];
   return true;
 }
 
@@ -104,15 +130,6 @@ void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
                                            "EXCEEDS TEN RADIANS",
                                            t, k + 1));
   }
-  for (int s = 0; s < kSegments; ++s) {
-    // The yaw-pitch-roll coordinates are singular at pitch +-90 degrees: the mass matrix loses
-    // rank there. Report it instead of producing NaN.
-    if (std::abs(std::cos(z[4 + 3 * s])) < 1e-6)
-      throw SimulationError(
-          t, fmt::format("AT TIME = {:8.4f} FATAL ERROR, EULER ANGLE SINGULARITY: {} PITCH AT "
-                         "{:.4f} DEGREES (YAW AND ROLL AXES COINCIDE)",
-                         t, segment_name(static_cast<Segment>(s)), z[4 + 3 * s] / kDegree));
-  }
   ev.t = t;
   ev.z = z;
   ev.zd = zd;
@@ -125,6 +142,15 @@ void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
   }
   // Stage 2: body kinematics, mass matrix, velocity-product and gravity terms.
   const BodyKinematics body(geometry_, z, zd);
+  for (int s = 0; s < kSegments; ++s) {
+    // The yaw-pitch-roll coordinates are singular at pitch +-90 degrees: the mass matrix loses
+    // rank there. Report it instead of producing NaN (the frame holds cos(pitch)).
+    if (std::abs(body.frame(static_cast<Segment>(s)).euler.cos_theta) < 1e-6)
+      throw SimulationError(
+          t, fmt::format("AT TIME = {:8.4f} FATAL ERROR, EULER ANGLE SINGULARITY: {} PITCH AT "
+                         "{:.4f} DEGREES (YAW AND ROLL AXES COINCIDE)",
+                         t, segment_name(static_cast<Segment>(s)), z[4 + 3 * s] / kDegree));
+  }
   Mat12 M;
   mass_matrix_and_velocity_terms(body, M, ev.QT);
   ev.QG = gravity_force(body, model_.switches.gravity);

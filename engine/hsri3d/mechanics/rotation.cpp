@@ -24,10 +24,15 @@ Mat3 euler_matrix(const Vec3& a) {
 }
 
 EulerFrame euler_frame(const Vec3& a) {
-  const double cy = std::cos(a[0]), sy = std::sin(a[0]);
-  const double ct = std::cos(a[1]), st = std::sin(a[1]);
-  const double cr = std::cos(a[2]), sr = std::sin(a[2]);
   EulerFrame f;
+  set_euler_frame(a[0], a[1], a[2], f);
+  return f;
+}
+
+void set_euler_frame(double psi, double theta, double phi, EulerFrame& f) {
+  const double cy = std::cos(psi), sy = std::sin(psi);
+  const double ct = std::cos(theta), st = std::sin(theta);
+  const double cr = std::cos(phi), sr = std::sin(phi);
   f.A = matrix(cy, sy, ct, st, cr, sr);
   f.cos_theta = ct;
   f.sin_theta = st;
@@ -50,7 +55,6 @@ EulerFrame euler_frame(const Vec3& a) {
   f.E << -st, 0.0, 1.0,  //
       sr * ct, cr, 0.0,  //
       cr * ct, -sr, 0.0;
-  return f;
 }
 
 Vec3 euler_angles(const Mat3& A) {

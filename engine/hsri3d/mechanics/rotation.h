@@ -25,6 +25,8 @@ struct EulerFrame {
 
 // A, its partial derivatives and E at (psi, theta, phi).
 EulerFrame euler_frame(const Vec3& angles);
+// The same written into `f` (one sin/cos per angle; no temporary frame to copy).
+void set_euler_frame(double psi, double theta, double phi, EulerFrame& f);
 
 // The rotation matrix alone.
 Mat3 euler_matrix(const Vec3& angles);
