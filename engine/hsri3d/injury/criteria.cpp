@@ -311,6 +311,21 @@ HicResult hic(const Series& a_g, double L) {
   const std::size_t rows = n - 1;
   const std::vector<double> row_bound = row_bounds(p, P, Lw);
 
+  // Blocks of kBlock samples, aligned: the largest sample of each, so that a whole block of
+  // segment pairs (below) is bounded at once, and skipped when its bound is beaten. The pair
+  // bound grows with the integral, the largest sample and the widest width and falls with the
+  // narrowest width, so the block's bound (the block's largest values of each) bounds every
+  // pair in it: the same windows are solved as without blocks, the same maximum found.
+  constexpr std::size_t kBlock = 16;
+  std::vector<double> block_max((n + kBlock - 1) / kBlock, 0.0);
+  for (std::size_t k = 0; k < n; ++k) block_max[k / kBlock] = std::max(block_max[k / kBlock], a[k]);
+  // The largest of a[lo..hi] (hi inclusive) over whole blocks, from block_max.
+  auto block_peak = [&](std::size_t lo, std::size_t hi) {
+    double m = 0.0;
+    for (std::size_t b = lo / kBlock; b <= hi / kBlock; ++b) m = std::max(m, block_max[b]);
+    return m;
+  };
+
   const BackWindows back = back_windows(p, L);
   const auto& back_first = back.first;
   const auto& back_samples = back.samples;
@@ -349,6 +364,17 @@ HicResult hic(const Series& a_g, double L) {
       const bool c_pair = t[j] - t[r] < L;
       const bool ef_pair = j > r && r_open && t[j] - t[r + 1] < L;
       if (!c_pair && !(j > r && t[j] - t[r + 1] < L)) break;
+      // A whole block of segments j .. j + kBlock - 1 bounded at once (t2 in [t[j],
+      // t[j + kBlock]], the integral to t[j + kBlock], the block's largest sample).
+      if (j % kBlock == 0 && j + kBlock < n) {
+        const double Mb = std::max(M, block_peak(j + 1, j + kBlock));
+        if (beaten(window_bound(P[j + kBlock] - P[r], Mb, std::max(t[j] - t[r + 1], 0.0),
+                                std::min(Lw, t[j + kBlock] - t[r])))) {
+          M = Mb;
+          j += kBlock - 1;
+          continue;
+        }
+      }
       M = std::max(M, a[j + 1]);
       if (p.h(j) <= 0.0) continue;
       if (beaten(window_bound(P[j + 1] - P[r], M, std::max(t[j] - t[r + 1], 0.0),
@@ -393,6 +419,17 @@ HicResult hic(const Series& a_g, double L) {
     if (!r_open) continue;
     M = std::max(a[r], 0.0);
     for (std::size_t i = r + 1; i < n && t[i] - t[r + 1] < L; ++i) {
+      // A whole block of samples i .. i + kBlock - 1 bounded at once, as above.
+      if (i % kBlock == 0 && i + kBlock <= n) {
+        const std::size_t last = i + kBlock - 1;
+        const double Mb = std::max(M, block_peak(i, last));
+        if (beaten(window_bound(P[last] - P[r], Mb, std::max(t[i] - t[r + 1], 0.0),
+                                std::min(Lw, t[last] - t[r])))) {
+          M = Mb;
+          i = last;
+          continue;
+        }
+      }
       M = std::max(M, a[i]);
       if (beaten(window_bound(P[i] - P[r], M, std::max(t[i] - t[r + 1], 0.0),
                               std::min(Lw, t[i] - t[r]))))

@@ -210,6 +210,14 @@ void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
                                          "DEFINITE (CHECK MASSES AND MOMENTS OF INERTIA)",
                                          t));
   require_finite_accelerations(t, ev.zdd, ev.QG, ev.QT, ev.QC, ev.QB, ev.QJ);
+  for (int sgm = 0; sgm < kSegments; ++sgm) {
+    const Segment sg = static_cast<Segment>(sgm);
+    const PointKinematics& c = body.cg(sg);
+    const SegmentFrame& f = body.frame(sg);
+    ev.cg_acceleration[sgm] = c.jacobian * ev.zdd + c.bias_acceleration;
+    ev.angular_acceleration_b[sgm] = f.euler.E * ev.zdd.segment<3>(angle_index(sg)) + f.alpha_bias;
+    ev.orientation[sgm] = f.euler.A;
+  }
   if (debug && debug->on(12, 1)) {
     debug->line(12, -1, ev.QG.data(), kDof);
     debug->line(12, -1, ev.QT.data(), kDof);

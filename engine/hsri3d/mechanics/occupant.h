@@ -41,6 +41,12 @@ struct Evaluation {
   std::array<BeltState, kBeltSegments> belts;
   std::array<JointState, 2> joints;
   std::vector<int> belt_warnings;  // belt segments predicting a negative permanent set
+  // Of each segment (torso, head, legs): the c.g. acceleration J zdd + b (inertial, in/s^2), the
+  // angular acceleration E angle_accel + Edot rates (segment axes, rad/s^2) and the rotation
+  // matrix A (2.3.3): what the recording of a step needs, without the body's kinematics again.
+  std::array<Vec3, kSegments> cg_acceleration;
+  std::array<Vec3, kSegments> angular_acceleration_b;
+  std::array<Mat3, kSegments> orientation;
 };
 
 // The vehicle and the contact surfaces placed at one time: the same for every evaluation at that

@@ -21,14 +21,14 @@ PrintPoint print_point(const ThreeSegmentOccupant& occupant, const Evaluation& e
     k.position = c.position;
     k.position_v = v.to_vehicle(c.position);
     k.velocity = c.velocity;
-    k.acceleration = c.jacobian * ev.zdd + c.bias_acceleration;
+    k.acceleration = ev.cg_acceleration[s];
     const int a = angle_index(seg);
     k.angles = ev.z.segment<3>(a);
     k.angle_rates = ev.zd.segment<3>(a);
     k.angle_accelerations = ev.zdd.segment<3>(a);
     const SegmentFrame& f = body.frame(seg);
     k.angular_velocity_b = f.alpha;
-    k.angular_acceleration_b = f.euler.E * k.angle_accelerations + f.alpha_bias;
+    k.angular_acceleration_b = ev.angular_acceleration_b[s];
   }
   p.belts = ev.belts;
   for (auto& b : p.belts) set_belt_direction_angles(b);
@@ -44,16 +44,13 @@ PrintPoint print_point(const ThreeSegmentOccupant& occupant, const Evaluation& e
 StepSample step_sample(const ThreeSegmentOccupant& occupant, const Evaluation& ev) {
   StepSample s;
   s.time = ev.t;
-  const BodyKinematics body(occupant.geometry(), ev.z, ev.zd);
-  const PointKinematics& head = body.cg(Segment::Head);
-  const PointKinematics& torso = body.cg(Segment::Torso);
-  s.head_acceleration = head.jacobian * ev.zdd + head.bias_acceleration;
-  s.head_acceleration_b = body.frame(Segment::Head).euler.A * s.head_acceleration;
-  const Vec3 chest = torso.jacobian * ev.zdd + torso.bias_acceleration;
-  s.chest_acceleration_b = body.frame(Segment::Torso).euler.A * chest;
-  const SegmentFrame& hf = body.frame(Segment::Head);
-  s.head_angular_acceleration_b =
-      hf.euler.E * ev.zdd.segment<3>(angle_index(Segment::Head)) + hf.alpha_bias;
+  // Everything from the evaluation itself: at every established step the body's kinematics
+  // would otherwise be built again.
+  const int head = static_cast<int>(Segment::Head), torso = static_cast<int>(Segment::Torso);
+  s.head_acceleration = ev.cg_acceleration[head];
+  s.head_acceleration_b = ev.orientation[head] * s.head_acceleration;
+  s.chest_acceleration_b = ev.orientation[torso] * ev.cg_acceleration[torso];
+  s.head_angular_acceleration_b = ev.angular_acceleration_b[head];
   s.head_angle_accelerations = ev.zdd.segment<3>(angle_index(Segment::Head));
   s.ellipsoid_force = ev.contacts.ellipsoid_force;
   const int chest_ellipsoid = occupant.model().designations.chest;
