@@ -64,6 +64,7 @@ SurfacePlacement place_surface(const ContactSurface& c, const VehicleState& v, d
   s.g12 = s.edge1.dot(s.edge2);
   s.g22 = s.edge2.squaredNorm();
   s.det = s.g11 * s.g22 - s.g12 * s.g12;
+  s.inverse_det = s.det != 0.0 ? 1.0 / s.det : 0.0;  // a degenerate surface: X = Y = 0
   s.side1 = std::sqrt(s.g11);
   s.side2 = std::sqrt(s.g22);
   s.corners_move = false;
@@ -184,14 +185,14 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
       nm.touching = true;
 
       // Position and velocity of the material point; its Jacobian only where a force acts.
-      const Vec3 r0_b = el.center_b - D2.cwiseProduct(nb) / h;
+      const Vec3 r0_b = el.center_b - D2.cwiseProduct(nb) * (1.0 / h);
       const BodyKinematics::Motion p = ctx.body.motion(el.segment, r0_b);
 
       // Surface coordinates (X, Y) of the point's projection, oblique axes along the edges.
       const Vec3 d = p.position - s.corners[0];
       const double b1 = s.edge1.dot(d), b2 = s.edge2.dot(d);
-      const double X = s.det != 0.0 ? (s.g22 * b1 - s.g12 * b2) / s.det : 0.0;
-      const double Y = s.det != 0.0 ? (s.g11 * b2 - s.g12 * b1) / s.det : 0.0;
+      const double X = (s.g22 * b1 - s.g12 * b2) * s.inverse_det;
+      const double Y = (s.g11 * b2 - s.g12 * b1) * s.inverse_det;
       const double effectiveness = edge_effectiveness(X, Y, c.edge_constant);
 
       // Deflection rate (2.5.23): the body point's velocity against the surface's at that

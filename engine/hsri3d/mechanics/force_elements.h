@@ -38,6 +38,7 @@ struct SurfacePlacement {
   // surface axes (g11 = |edge1|^2, g12 = edge1 . edge2, g22 = |edge2|^2, det = g11 g22 - g12^2),
   // the side lengths, and whether any corner moves relative to the vehicle.
   double g11 = 0.0, g12 = 0.0, g22 = 0.0, det = 0.0;
+  double inverse_det = 0.0;         // 1 / det, or 0 for a degenerate surface (X = Y = 0)
   double side1 = 0.0, side2 = 0.0;  // in
   bool corners_move = false;
 };

@@ -42,7 +42,8 @@ struct LoadDeflectionResult {
 namespace load_deflection_detail {
 
 // (2.4.12): ordinary law at effective deflection d (beyond the current origin).
-inline void ordinary(const LoadDeflectionLaw& law, double d, double rate, double& spring, double& damp) {
+inline void ordinary(const LoadDeflectionLaw& law, double d, double rate, double& spring,
+                     double& damp) {
   if (d < 0.0) {
     spring = damp = 0.0;
     return;

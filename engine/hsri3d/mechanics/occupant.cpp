@@ -26,6 +26,7 @@ bool solve_positive_definite(const Mat12& m, const Vec12& q, Vec12& x) {
   static constexpr std::array<int, n> order = {6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5};
   static constexpr std::array<int, n> first = {0, 0, 0, 3, 3, 3, 0, 0, 0, 0, 0, 0};
   double L[n][n];  // row-major lower triangle
+  double inverse_diagonal[n];
 #pragma GCC unroll 12
   for (int j = 0; j < n; ++j) {
     const int cj = order[j];
@@ -35,6 +36,7 @@ bool solve_positive_definite(const Mat12& m, const Vec12& q, Vec12& x) {
     if (!(d > 0.0)) return false;
     d = std::sqrt(d);
     L[j][j] = d;
+    inverse_diagonal[j] = 1.0 / d;  // one division per pivot: the rest multiply
 #pragma GCC unroll 12
     for (int i = j + 1; i < n; ++i) {
       if (first[i] > j) {
@@ -44,7 +46,7 @@ bool solve_positive_definite(const Mat12& m, const Vec12& q, Vec12& x) {
       double s = m(order[i], cj);
 #pragma GCC unroll 12
       for (int k = std::max(first[i], first[j]); k < j; ++k) s -= L[i][k] * L[j][k];
-      L[i][j] = s / d;
+      L[i][j] = s * inverse_diagonal[j];
     }
   }
   double y[n];
@@ -53,7 +55,7 @@ bool solve_positive_definite(const Mat12& m, const Vec12& q, Vec12& x) {
     double s = q[order[i]];
 #pragma GCC unroll 12
     for (int k = first[i]; k < i; ++k) s -= L[i][k] * y[k];
-    y[i] = s / L[i][i];
+    y[i] = s * inverse_diagonal[i];
   }
 #pragma GCC unroll 12
   for (int i = n - 1; i >= 0; --i) {  // L^T x = y
@@ -61,7 +63,7 @@ bool solve_positive_definite(const Mat12& m, const Vec12& q, Vec12& x) {
 #pragma GCC unroll 12
     for (int k = i + 1; k < n; ++k)
       if (first[k] <= i) s -= L[k][i] * y[k];
-    y[i] = s / L[i][i];
+    y[i] = s * inverse_diagonal[i];
   }
 #pragma GCC unroll 12
   for (int i = 0; i < n; ++i) x[order[i]] = y[i];
