@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -144,16 +145,35 @@ std::string format_value(double v) {
   return s;
 }
 
-double round_value(double v) {
-  if (!std::isfinite(v)) return v;
+namespace {
+
+// round_value, and when `text` is given, appends what append_value writes for the rounded
+// value: the same digits, formatted once. A 10-digit decimal read back and written again with 10
+// digits gives the same digits, except where a double has fewer than 10 digits of its own
+// (subnormal numbers) or the rounding overflows to infinity; those are formatted again.
+double round_value(double v, std::string* text) {
+  if (!std::isfinite(v)) {
+    if (text) append_value(*text, v);
+    return v;
+  }
   char buf[32];
   const std::string_view s = to_chars_10g(v, buf);
   double r = 0.0;
   // Beyond the range of a double once rounded up (near DBL_MAX): what strtod reads, infinity.
   if (std::from_chars(s.data(), s.data() + s.size(), r).ec != std::errc{})
     r = std::strtod(std::string(s).c_str(), nullptr);
+  if (text) {
+    if (std::isfinite(r) && (r == 0.0 || std::abs(r) >= std::numeric_limits<double>::min()))
+      *text += s;
+    else
+      append_value(*text, r);
+  }
   return r;
 }
+
+}  // namespace
+
+double round_value(double v) { return round_value(v, nullptr); }
 
 std::string csv_rows(const ResultsFile& t) {
   std::string out = "time [s]";
@@ -180,7 +200,9 @@ std::string results_fingerprint(const ResultsFile& table) {
 
 std::string csv_fingerprint(const std::string& body) { return fmt::format("{:016x}", fnv1a(body)); }
 
-ResultsFile tabulate(const RunResult& run) {
+ResultsFile tabulate(const RunResult& run) { return tabulate(run, nullptr); }
+
+ResultsFile tabulate(const RunResult& run, std::string* rows) {
   ResultsFile t;
   t.hsri3d_version = HSRI3D_VERSION;
   t.title = run.model.title;
@@ -190,13 +212,20 @@ ResultsFile tabulate(const RunResult& run) {
   t.channels = channels::run_channels(run);
   t.times.reserve(run.points.size());
   t.rows.reserve(run.points.size());
+  if (rows) {  // the heading of csv_rows(t), then each row as the values are rounded
+    *rows = csv_rows(t);
+    rows->reserve(rows->size() + run.points.size() * (t.channels.size() + 1) * 12);
+  }
   for (const auto& p : run.points) {
-    t.times.push_back(round_value(p.time));
+    t.times.push_back(round_value(p.time, rows));
     std::vector<double> row;
     row.reserve(t.channels.size());
-    for (const auto& c : t.channels)
-      row.push_back(round_value(channels::channel_value(c, p, run.model)));
+    for (const auto& c : t.channels) {
+      if (rows) *rows += ',';
+      row.push_back(round_value(channels::channel_value(c, p, run.model), rows));
+    }
     t.rows.push_back(std::move(row));
+    if (rows) *rows += '\n';
   }
   t.model_known = true;
   for (const auto& c : run.model.contacts)

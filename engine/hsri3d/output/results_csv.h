@@ -83,6 +83,9 @@ struct ResultsFile {
 // The results of a run in file units, every value rounded to the 10 significant digits the files
 // hold (so that a table read back from any of the files equals this one exactly).
 ResultsFile tabulate(const RunResult& run);
+// The same, and `rows` receives csv_rows() of the table, made from the digits the rounding
+// already formatted (each value is formatted once).
+ResultsFile tabulate(const RunResult& run, std::string* rows);
 
 // Writes the CSV (atomically: a temporary file beside `path`, then a rename).
 void write_results_csv(const std::string& path, const RunResult& run);

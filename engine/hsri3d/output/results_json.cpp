@@ -129,11 +129,12 @@ void write_results_json(const std::string& path, const RunResult& run,
 }
 
 void write_results(const std::string& path, const RunResult& run, const nlohmann::json& injury) {
-  ResultsFile t = tabulate(run);
+  // The rows are formatted once, as they are rounded: for the CSV and for the fingerprint both
+  // files carry.
+  std::string rows;
+  ResultsFile t = tabulate(run, &rows);
   t.injury = injury;
   std::string stem = stem_of(path);
-  // The rows are formatted once: for the CSV and for the fingerprint both files carry.
-  const std::string rows = csv_rows(t);
   const std::string fingerprint = csv_fingerprint(rows);
   write_results_csv(stem + ".csv", t, rows, fingerprint);
   write_results_json(stem + ".json", t, fingerprint);
