@@ -119,11 +119,6 @@ void mass_matrix_and_velocity_terms(const BodyKinematics& k, Mat12& M, Vec12& QT
   M.setZero();
   QT.setZero();
   const BodyGeometry& g = k.geometry();
-  // Translational part of T (2.3.7): m J^T J and -m J^T b over the columns J has. Every c.g.'s
-  // Jacobian starts with the identity (2.3.9); the torso c.g. is R1 and has no other column; the
-  // head and legs c.g.s have the torso's angle columns and their own. The entries with a
-  // translation column are m and m J(i, c), the products with the unit columns written out
-  // (the same numbers: the other terms of those dot products are exact zeros).
   // Rotational part of T (2.3.4), alpha = E * rates, added after the segment's translational
   // part (the torso's has no angle column).
   auto add_rotational = [&](int s) {
@@ -134,6 +129,11 @@ void mass_matrix_and_velocity_terms(const BodyKinematics& k, Mat12& M, Vec12& QT
     const Vec3 euler_eq = I * f.alpha_bias + f.alpha.cross(I * f.alpha);
     QT.segment<3>(a).noalias() -= f.euler.E.transpose() * euler_eq;
   };
+  // Translational part of T (2.3.7): m J^T J and -m J^T b over the columns J has. Every c.g.'s
+  // Jacobian starts with the identity (2.3.9); the torso c.g. is R1 and has no other column; the
+  // head and legs c.g.s have the torso's angle columns and their own. The entries with a
+  // translation column are m and m J(i, c), the products with the unit columns written out
+  // (the same numbers: the other terms of those dot products are exact zeros).
   for (int i = 0; i < 3; ++i) M(i, i) = g.mass[0] + g.mass[1] + g.mass[2];
   add_rotational(0);
   for (int s = 1; s < kSegments; ++s) {

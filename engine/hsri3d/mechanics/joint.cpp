@@ -22,8 +22,7 @@ RelativeAngles relative_angles(const BodyKinematics& body, Segment i) {
   };
   const Five R = five(fi.A, f1.A);
   RelativeAngles ra;
-  ra.angles = Vec3(std::atan2(R.r01, R.r00), std::asin(std::clamp(-R.r02, -1.0, 1.0)),
-                   std::atan2(R.r12, R.r22));
+  ra.angles = euler_angles(R.r00, R.r01, R.r02, R.r12, R.r22);
   ra.lever_arms.setZero();
   // Lever arms (2.7.15)-(2.7.17) by the chain rule on the three matrix elements used.
   const double a = R.r00 * R.r00 + R.r01 * R.r01;

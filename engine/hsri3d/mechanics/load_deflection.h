@@ -37,8 +37,6 @@ struct LoadDeflectionResult {
   LoadDeflectionMemory next;                    // the memory if this point is established
 };
 
-// Force at deflection delta and rate delta_dot from the established memory `last`. Inline: every
-// contact pair and belt segment calls it at every evaluation.
 namespace load_deflection_detail {
 
 // (2.4.12): ordinary law at effective deflection d (beyond the current origin).
@@ -56,6 +54,8 @@ inline void ordinary(const LoadDeflectionLaw& law, double d, double rate, double
 
 }  // namespace load_deflection_detail
 
+// Force at deflection delta and rate delta_dot from the established memory `last`. Inline: every
+// contact pair and belt segment calls it at every evaluation.
 inline LoadDeflectionResult load_deflection(const LoadDeflectionLaw& law,
                                             const LoadDeflectionMemory& last, double delta,
                                             double delta_dot, bool literal_negative_rule) {

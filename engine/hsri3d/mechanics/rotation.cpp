@@ -58,8 +58,7 @@ void set_euler_frame(double psi, double theta, double phi, EulerFrame& f) {
 }
 
 Vec3 euler_angles(const Mat3& A) {
-  const double s = std::clamp(-A(0, 2), -1.0, 1.0);
-  return Vec3(std::atan2(A(0, 1), A(0, 0)), std::asin(s), std::atan2(A(1, 2), A(2, 2)));
+  return euler_angles(A(0, 0), A(0, 1), A(0, 2), A(1, 2), A(2, 2));
 }
 
 namespace {

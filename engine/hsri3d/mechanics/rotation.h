@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 
 namespace hsri3d {
 
@@ -35,6 +37,11 @@ Mat3 euler_matrix(const Vec3& angles);
 // as the report extracts relative angles (2.7.7)-(2.7.12): psi = atan2(A01, A00),
 // theta = -asin(A02), phi = atan2(A12, A22).
 Vec3 euler_angles(const Mat3& A);
+// The same from the five elements it reads: A00, A01, A02, A12, A22 (inline: the joints use it
+// at every evaluation).
+inline Vec3 euler_angles(double a00, double a01, double a02, double a12, double a22) {
+  return Vec3(std::atan2(a01, a00), std::asin(std::clamp(-a02, -1.0, 1.0)), std::atan2(a12, a22));
+}
 
 // d/dt(E) * rates: the part of the segment-frame angular acceleration that does not contain the
 // angle accelerations (alpha_dot = E * angle_accel + edot_rates).
