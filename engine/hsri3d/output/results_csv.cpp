@@ -175,13 +175,23 @@ double round_value(double v, std::string* text) {
 
 double round_value(double v) { return round_value(v, nullptr); }
 
-std::string csv_rows(const ResultsFile& t) {
+namespace {
+
+// The heading line of csv_rows(): the time column and each channel's column name.
+std::string csv_heading(const ResultsFile& t) {
   std::string out = "time [s]";
   for (const auto& c : t.channels) {
     out += ',';
     out += c.column();
   }
   out += '\n';
+  return out;
+}
+
+}  // namespace
+
+std::string csv_rows(const ResultsFile& t) {
+  std::string out = csv_heading(t);
   out.reserve(out.size() + t.times.size() * (t.channels.size() + 1) * 12);
   for (size_t i = 0; i < t.times.size(); ++i) {
     append_value(out, t.times[i]);
@@ -213,7 +223,7 @@ ResultsFile tabulate(const RunResult& run, std::string* rows) {
   t.times.reserve(run.points.size());
   t.rows.reserve(run.points.size());
   if (rows) {  // the heading of csv_rows(t), then each row as the values are rounded
-    *rows = csv_rows(t);
+    *rows = csv_heading(t);
     rows->reserve(rows->size() + run.points.size() * (t.channels.size() + 1) * 12);
   }
   for (const auto& p : run.points) {
