@@ -101,24 +101,6 @@ std::string utc_now() {
   return buf;
 }
 
-const char* design_name(Design::Kind k) {
-  switch (k) {
-    case Design::Kind::Grid:
-      return "grid";
-    case Design::Kind::Cases:
-      return "cases";
-    case Design::Kind::MonteCarlo:
-      return "monte_carlo";
-    case Design::Kind::LatinHypercube:
-      return "latin_hypercube";
-    case Design::Kind::Sobol:
-      return "sobol";
-    case Design::Kind::Saltelli:
-      return "saltelli";
-  }
-  return "";
-}
-
 std::string quoted_identifier(const std::string& s) {
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);

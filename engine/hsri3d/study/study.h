@@ -5,10 +5,12 @@
 // (study_file.cpp) says, independent of the command line, so that other front ends (the Python
 // module) build one and hand it to the runner (runner.h).
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hsri3d::study {
@@ -74,6 +76,21 @@ struct Design {
   std::vector<std::vector<double>> cases;  // explicit cases: one value per parameter
   StudyPlace where;
 };
+
+// The designs' names in the study file (design.type) and in the database (study.design).
+inline constexpr std::array<std::pair<const char*, Design::Kind>, 6> kDesignNames = {{
+    {"grid", Design::Kind::Grid},
+    {"cases", Design::Kind::Cases},
+    {"monte_carlo", Design::Kind::MonteCarlo},
+    {"latin_hypercube", Design::Kind::LatinHypercube},
+    {"sobol", Design::Kind::Sobol},
+    {"saltelli", Design::Kind::Saltelli},
+}};
+inline const char* design_name(Design::Kind kind) {
+  for (const auto& [name, k] : kDesignNames)
+    if (k == kind) return name;
+  return "";
+}
 
 struct Response {
   enum class Kind {

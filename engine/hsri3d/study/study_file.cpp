@@ -236,16 +236,9 @@ void Reader::design(const YAML::Node& n, Study& s) {
          "expected type (grid, cases, monte_carlo, latin_hypercube, "
          "sobol or saltelli)");
   const std::string type = n["type"].Scalar();
-  static const std::vector<std::pair<std::string, Design::Kind>> kinds = {
-      {"grid", Design::Kind::Grid},
-      {"cases", Design::Kind::Cases},
-      {"monte_carlo", Design::Kind::MonteCarlo},
-      {"latin_hypercube", Design::Kind::LatinHypercube},
-      {"sobol", Design::Kind::Sobol},
-      {"saltelli", Design::Kind::Saltelli}};
   std::vector<std::string> names;
   bool found = false;
-  for (const auto& [name, kind] : kinds) {
+  for (const auto& [name, kind] : kDesignNames) {
     names.push_back(name);
     if (name == type) {
       d.kind = kind;
