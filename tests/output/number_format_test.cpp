@@ -181,12 +181,6 @@ TEST(ParsePrintedValue, EveryValueOfTheReferenceCsvs) {
   EXPECT_EQ(values, 41 * (10 + 10 + 10 + 10 + 7 + 13 + 13 + 10 + 18 + 13));
 }
 
-}  // namespace
-}  // namespace hsri3d
-
-namespace hsri3d {
-namespace {
-
 // format_fixed and format_exponent write their digits with std::to_chars: the same text as the
 // C library's %.*f and %.*e for values of every magnitude and sign, at every precision the
 // pages use (ties included: the decimal expansion of a double is exact in both).
