@@ -293,6 +293,10 @@ Series severity_index_history(const Series& a_g) {
   return out;
 }
 
+// One function of about 150 lines, on purpose: the candidate families (A)-(F) of a row share the
+// row's state (the best window so far, the running largest sample, the bounds, the roots'
+// buffer) and are read against the derivation in docs/injury.md in this order. The parts that
+// stand alone (row_bounds, back_windows) are functions of their own.
 HicResult hic(const Series& a_g, double L) {
   check_series(a_g, "HIC");
   if (!(L > 0.0)) throw std::invalid_argument("HIC: the window limit must be positive");
@@ -324,6 +328,12 @@ HicResult hic(const Series& a_g, double L) {
     double m = 0.0;
     for (std::size_t b = lo / kBlock; b <= hi / kBlock; ++b) m = std::max(m, block_max[b]);
     return m;
+  };
+  // The bound of the windows of row r whose t2 lies in [t[first], t[end]], the largest sample
+  // up to t[end] being M.
+  auto pair_bound = [&](std::size_t r, std::size_t first, std::size_t end, double M) {
+    return window_bound(P[end] - P[r], M, std::max(t[first] - t[r + 1], 0.0),
+                        std::min(Lw, t[end] - t[r]));
   };
 
   const BackWindows back = back_windows(p, L);
@@ -368,8 +378,7 @@ HicResult hic(const Series& a_g, double L) {
       // t[j + kBlock]], the integral to t[j + kBlock], the block's largest sample).
       if (j % kBlock == 0 && j + kBlock < n) {
         const double Mb = std::max(M, block_peak(j + 1, j + kBlock));
-        if (beaten(window_bound(P[j + kBlock] - P[r], Mb, std::max(t[j] - t[r + 1], 0.0),
-                                std::min(Lw, t[j + kBlock] - t[r])))) {
+        if (beaten(pair_bound(r, j, j + kBlock, Mb))) {
           M = Mb;
           j += kBlock - 1;
           continue;
@@ -377,9 +386,7 @@ HicResult hic(const Series& a_g, double L) {
       }
       M = std::max(M, a[j + 1]);
       if (p.h(j) <= 0.0) continue;
-      if (beaten(window_bound(P[j + 1] - P[r], M, std::max(t[j] - t[r + 1], 0.0),
-                              std::min(Lw, t[j + 1] - t[r]))))
-        continue;
+      if (beaten(pair_bound(r, j, j + 1, M))) continue;
       const double sj = p.slope(j);
       if (c_pair) {
         // dF/dt2 = 0 <=> 2.5 a(t2)(t2 - t1) = 1.5 (I(t2) - I(t1)); with u = t2 - t_j,
@@ -423,17 +430,14 @@ HicResult hic(const Series& a_g, double L) {
       if (i % kBlock == 0 && i + kBlock <= n) {
         const std::size_t last = i + kBlock - 1;
         const double Mb = std::max(M, block_peak(i, last));
-        if (beaten(window_bound(P[last] - P[r], Mb, std::max(t[i] - t[r + 1], 0.0),
-                                std::min(Lw, t[last] - t[r])))) {
+        if (beaten(pair_bound(r, i, last, Mb))) {
           M = Mb;
           i = last;
           continue;
         }
       }
       M = std::max(M, a[i]);
-      if (beaten(window_bound(P[i] - P[r], M, std::max(t[i] - t[r + 1], 0.0),
-                              std::min(Lw, t[i] - t[r]))))
-        continue;
+      if (beaten(pair_bound(r, i, i, M))) continue;
       const double e = t[i] - t[r], E0 = p.C[i] - p.C[r];
       roots.clear();
       quadratic_roots(-1.75 * sr, 2.5 * sr * e - a[r], 2.5 * a[r] * e - 1.5 * E0, roots);
