@@ -15,6 +15,8 @@
 #include <set>
 #include <sstream>
 
+#include "hsri3d/output/ten_digits.h"
+
 namespace hsri3d {
 namespace {
 
@@ -131,6 +133,11 @@ std::string_view to_chars_10g(double v, char (&buf)[32]) {
 }  // namespace
 
 void append_value(std::string& out, double v) {
+  TenDigits d;
+  if (ten_digits(v, d)) {
+    out.append(d.text, d.size);
+    return;
+  }
   if (!std::isfinite(v)) {
     out += fmt::format("{:.10g}", v);
     return;
@@ -152,6 +159,11 @@ namespace {
 // digits gives the same digits, except where a double has fewer than 10 digits of its own
 // (subnormal numbers) or the rounding overflows to infinity; those are formatted again.
 double round_value(double v, std::string* text) {
+  TenDigits d;
+  if (ten_digits(v, d)) {  // the same text and value as below, in the common case
+    if (text) text->append(d.text, d.size);
+    return d.value;
+  }
   if (!std::isfinite(v)) {
     if (text) append_value(*text, v);
     return v;
