@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "hsri3d/output/json_writer.h"
 #include "hsri3d/output/summary_file.h"
 
 namespace hsri3d {
@@ -16,11 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr const char* kJsonFormat = "hsri3d-results-json";
-
-// Numbers the JSON cannot hold (NaN, infinities of a run that ran away) are written as null.
-nlohmann::json number(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -62,63 +58,86 @@ void write_results_json(const std::string& path, const ResultsFile& t) {
   write_results_json(path, t, results_fingerprint(t));
 }
 
-void write_results_json(const std::string& path, const ResultsFile& t,
-                        const std::string& fingerprint) {
-  nlohmann::ordered_json j;
-  j["format"] = kJsonFormat;
-  j["format_version"] = kResultsFormatVersion;
-  j["hsri3d_version"] = t.hsri3d_version;
-  j["title"] = t.title;
-  j["deck"] = {{"source", t.deck_source}, {"number", t.deck_number}};
-  j["units"] = "inches, degrees, pounds, seconds; linear accelerations in g (386.4 in/s^2)";
-  j["time_history"] = {
-      {"file", fs::path(stem_of(path)).filename().string() + ".csv"},
-      {"rows", t.times.size()},
-      {"columns", t.channels.size() + 1},
-      {"fingerprint", fingerprint},
-      {"first_time_s", t.times.empty() ? nlohmann::json(nullptr) : number(t.times.front())},
-      {"last_time_s", t.times.empty() ? nlohmann::json(nullptr) : number(t.times.back())}};
-  j["controls"] = t.controls;
+std::string results_json_text(const ResultsFile& t, const std::string& csv_name,
+                              const std::string& fingerprint) {
+  // Members in the order docs/results-format.md lists them; the layout of nlohmann's dump(1).
+  JsonWriter w(1);
+  w.begin_object();
+  w.member("format", kJsonFormat);
+  w.member("format_version", kResultsFormatVersion);
+  w.member("hsri3d_version", t.hsri3d_version);
+  w.member("title", t.title);
+  w.key("deck").begin_object().member("source", t.deck_source).member("number", t.deck_number);
+  w.end_object();
+  w.member("units", "inches, degrees, pounds, seconds; linear accelerations in g (386.4 in/s^2)");
+  w.key("time_history").begin_object();
+  w.member("file", csv_name);
+  w.member("rows", t.times.size());
+  w.member("columns", t.channels.size() + 1);
+  w.member("fingerprint", fingerprint);
+  if (t.times.empty())
+    w.key("first_time_s").null().key("last_time_s").null();
+  else
+    w.member("first_time_s", t.times.front()).member("last_time_s", t.times.back());
+  w.end_object();
+  w.member("controls", t.controls);
   // The scenario of the run's file: run `deck.number` of it reproduces these results.
-  if (!t.scenario.empty()) j["scenario"] = {{"run", t.deck_number}, {"yaml", t.scenario}};
-  j["run"] = {{"completed", t.completed},
-              {"stop_time_s", number(t.stop_time)},
-              {"stop_reason", t.stop_reason},
-              {"statistics", t.statistics}};
-  nlohmann::ordered_json messages = nlohmann::ordered_json::array();
+  if (!t.scenario.empty()) {
+    w.key("scenario").begin_object().member("run", t.deck_number).member("yaml", t.scenario);
+    w.end_object();
+  }
+  w.key("run").begin_object();
+  w.member("completed", t.completed);
+  w.member("stop_time_s", t.stop_time);
+  w.member("stop_reason", t.stop_reason);
+  w.member("statistics", t.statistics);
+  w.end_object();
+  w.key("messages").begin_array();
   for (const auto& m : t.messages)
-    messages.push_back({{"kind", m.kind}, {"time_s", number(m.time)}, {"text", m.text}});
-  j["messages"] = messages;
-  nlohmann::ordered_json contacts = nlohmann::ordered_json::array();
-  for (const auto& c : t.contacts) contacts.push_back({{"number", c.number}, {"name", c.name}});
-  j["contacts"] = contacts;
-  nlohmann::ordered_json ellipsoids = nlohmann::ordered_json::array();
+    w.begin_object()
+        .member("kind", m.kind)
+        .member("time_s", m.time)
+        .member("text", m.text)
+        .end_object();
+  w.end_array();
+  w.key("contacts").begin_array();
+  for (const auto& c : t.contacts)
+    w.begin_object().member("number", c.number).member("name", c.name).end_object();
+  w.end_array();
+  w.key("ellipsoids").begin_array();
   for (const auto& e : t.ellipsoids)
-    ellipsoids.push_back({{"number", e.number}, {"name", e.name}, {"segment", e.segment}});
-  j["ellipsoids"] = ellipsoids;
-  nlohmann::ordered_json chans = nlohmann::ordered_json::array();
+    w.begin_object()
+        .member("number", e.number)
+        .member("name", e.name)
+        .member("segment", e.segment)
+        .end_object();
+  w.end_array();
+  w.key("channels").begin_array();
   for (size_t c = 0; c < t.channels.size(); ++c) {
     const auto& ch = t.channels[c];
-    nlohmann::ordered_json o = {{"column", ch.column()},
-                                {"number", ch.number},
-                                {"group", ch.group},
-                                {"name", ch.name},
-                                {"unit", ch.unit}};
-    ChannelPeaks k = channel_peaks(t, c);
+    w.begin_object();
+    w.member("column", ch.column()).member("number", ch.number).member("group", ch.group);
+    w.member("name", ch.name).member("unit", ch.unit);
+    const ChannelPeaks k = channel_peaks(t, c);
     if (k.found) {
-      o["max"] = k.max;
-      o["max_time_s"] = k.max_time;
-      o["min"] = k.min;
-      o["min_time_s"] = k.min_time;
-      o["peak"] = k.peak;
-      o["peak_time_s"] = k.peak_time;
+      w.member("max", k.max).member("max_time_s", k.max_time);
+      w.member("min", k.min).member("min_time_s", k.min_time);
+      w.member("peak", k.peak).member("peak_time_s", k.peak_time);
     }
-    chans.push_back(o);
+    w.end_object();
   }
-  j["channels"] = chans;
-  j["injury"] = t.injury;
-  if (!t.correlation.is_null()) j["correlation"] = t.correlation;
-  write_file_atomically(path, j.dump(1) + "\n");
+  w.end_array();
+  w.member("injury", t.injury);
+  if (!t.correlation.is_null()) w.member("correlation", t.correlation);
+  w.end_object();
+  return w.take() + "\n";
+}
+
+void write_results_json(const std::string& path, const ResultsFile& t,
+                        const std::string& fingerprint) {
+  write_file_atomically(
+      path,
+      results_json_text(t, fs::path(stem_of(path)).filename().string() + ".csv", fingerprint));
 }
 
 void write_results_json(const std::string& path, const RunResult& run,

@@ -25,6 +25,12 @@ void write_results_json(const std::string& path, const ResultsFile& table);
 void write_results_json(const std::string& path, const ResultsFile& table,
                         const std::string& fingerprint);
 
+// The text of the JSON summary write_results_json writes: `csv_name` the file name of its CSV
+// and `fingerprint` that of the CSV's rows. Numbers the JSON cannot hold (NaN, infinities of a
+// run that ran away) are written as null.
+std::string results_json_text(const ResultsFile& table, const std::string& csv_name,
+                              const std::string& fingerprint);
+
 // Writes <stem>.csv and <stem>.json from one tabulation. `path` may be the stem or either file
 // name ("out/run", "out/run.csv", "out/run.json").
 void write_results(const std::string& path, const RunResult& run,
