@@ -196,8 +196,11 @@ void check_series(const Series& s, const char* what) {
 
 // An upper bound of HIC for each row r, the candidate windows whose t1 lies in segment r
 // (t1 = t[r] included), so that all of them lie in [t[r], t[r+1] + Lw]. P: the integral of
-// max(a, 0) from t[0] to each sample. The smaller of two bounds.
-std::vector<double> row_bounds(const Pwl& p, const std::vector<double>& P, double Lw) {
+// max(a, 0) from t[0] to each sample. The smaller of two bounds; the second, the dearer, only
+// for rows whose first is not beaten by `found` (a HIC of a window already found: such a row
+// is never searched whichever its bound, so its first bound is left as it is).
+std::vector<double> row_bounds(const Pwl& p, const std::vector<double>& P, double Lw, double found,
+                               double margin) {
   const std::size_t n = p.n, rows = n - 1;
   const auto& t = p.t;
   const auto& a = p.a;
@@ -232,6 +235,7 @@ std::vector<double> row_bounds(const Pwl& p, const std::vector<double>& P, doubl
   w[0] = 0.0;
   std::array<std::size_t, kBands + 1> idx{};  // first sample at or beyond t[r+1] + w[k]
   for (std::size_t r = 0; r < rows; ++r) {
+    if (row_bound[r] * margin < found) continue;
     double bound = 0.0;
     for (int k = 1; k <= kBands; ++k) {
       std::size_t& e = idx[k];
@@ -313,7 +317,21 @@ HicResult hic(const Series& a_g, double L) {
   for (std::size_t k = 1; k < n; ++k) P[k] = P[k - 1] + positive_area(a[k - 1], a[k], p.h(k - 1));
 
   const std::size_t rows = n - 1;
-  const std::vector<double> row_bound = row_bounds(p, P, Lw);
+  // The bound is rigorous for the exact signal; the margin covers the rounding of the computed
+  // candidates.
+  constexpr double kMargin = 1.0 + 1e-6;
+  auto beaten = [&](double bound) { return bound * kMargin < best.r.value; };
+  // (B), first kind, for every row at once before any bound: the windows t1 = t[r], t2 = t1 + L
+  // (t2's segment found by a pointer that only moves on). Full-width windows near the peak are
+  // a good part of the best one, so most rows' bounds are beaten by them before their dearer
+  // bound is worked out, and they need not be sorted (the search below considers these windows
+  // again, which changes nothing).
+  for (std::size_t r = 0, j = 0; r < rows && t[r] + L <= t.back(); ++r) {
+    while (j + 2 < n && t[j + 1] <= t[r] + L) ++j;
+    while (j > 0 && p.h(j) <= 0.0) --j;  // as segment_of: a segment of positive length
+    best.consider(t[r], p.C[r], t[r] + L, p.I(j, t[r] + L - t[j]));
+  }
+  const std::vector<double> row_bound = row_bounds(p, P, Lw, best.r.value, kMargin);
 
   // Blocks of kBlock samples, aligned: the largest sample of each, so that a whole block of
   // segment pairs (below) is bounded at once, and skipped when its bound is beaten. The pair
@@ -343,13 +361,13 @@ HicResult hic(const Series& a_g, double L) {
   // Rows in decreasing order of their bound: once a row's bound is below the best window found,
   // so are all that follow. The bound is rigorous for the exact signal; the margin covers the
   // rounding of the computed candidates.
-  std::vector<std::size_t> order(rows);
-  for (std::size_t r = 0; r < rows; ++r) order[r] = r;
+  std::vector<std::size_t> order;
+  order.reserve(rows);
+  for (std::size_t r = 0; r < rows; ++r)
+    if (!beaten(row_bound[r])) order.push_back(r);
   std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
     return row_bound[x] > row_bound[y] || (row_bound[x] == row_bound[y] && x < y);
   });
-  constexpr double kMargin = 1.0 + 1e-6;
-  auto beaten = [&](double bound) { return bound * kMargin < best.r.value; };
   std::vector<double> roots;
   for (const std::size_t r : order) {
     if (beaten(row_bound[r])) break;
