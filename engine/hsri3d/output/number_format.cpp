@@ -3,8 +3,11 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+
+#include "hsri3d/output/exact_decimal.h"
 
 namespace hsri3d {
 
@@ -42,12 +45,34 @@ std::string printed_digits(double value, std::chars_format format, int precision
   return buf;
 }
 
+// Appends the digits of n, at least `width` of them (zeros in front).
+void append_digits(std::string& out, std::uint64_t n, int width) {
+  char buf[20];
+  int k = 0;
+  do {
+    buf[k++] = static_cast<char>('0' + n % 10);
+    n /= 10;
+  } while (n != 0 || k < width);
+  while (k > 0) out += buf[--k];
+}
+
 }  // namespace
 
 std::string format_fixed(double value, int decimals) {
   if (auto s = non_finite(value)) return *s;
   if (decimals < 0) decimals = 0;
   if (value == 0.0) return exact_zero(value, decimals > 0);
+  std::uint64_t scaled;
+  if (fixed_decimals(std::abs(value), decimals, scaled)) {
+    // printf's %.*f from the rounded integer: the sign even when the digits are all zero
+    // ("-0.00"), the integer part, the point and exactly `decimals` decimals.
+    std::string s = std::signbit(value) ? "-" : "";
+    const std::uint64_t unit = kPowersOfTen[decimals];
+    append_digits(s, scaled / unit, 1);
+    s += '.';
+    if (decimals > 0) append_digits(s, scaled % unit, decimals);
+    return s;
+  }
   std::string s = printed_digits(value, std::chars_format::fixed, decimals);
   if (decimals == 0) s += '.';  // FORTRAN F10.0 writes the point: "38."
   return s;
@@ -57,6 +82,18 @@ std::string format_exponent(double value, int digits, ExponentSign sign, char le
   if (auto s = non_finite(value)) return *s;
   if (digits < 1) digits = 1;
   if (value == 0.0) return exact_zero(value, true);
+  std::uint64_t mantissa_digits;
+  int e10;
+  if (significant_digits(std::abs(value), digits, mantissa_digits, e10)) {
+    // The FORTRAN 0.dddd mantissa: the digits d.ddd x 10^e10 with the exponent one higher.
+    std::string out = std::signbit(value) ? "-0." : "0.";
+    append_digits(out, mantissa_digits, digits);
+    out += letter;
+    const int exponent = e10 + 1;
+    out += exponent < 0 ? '-' : (sign == ExponentSign::Report ? ' ' : '+');
+    append_digits(out, static_cast<std::uint64_t>(std::abs(exponent)), 2);
+    return out;
+  }
   // d.ddde+XX from the C library (which carries the rounding into the exponent), rewritten as
   // the FORTRAN 0.dddd mantissa with the exponent one higher.
   const std::string s = printed_digits(value, std::chars_format::scientific, digits - 1);

@@ -15,7 +15,7 @@
 #include <set>
 #include <sstream>
 
-#include "hsri3d/output/ten_digits.h"
+#include "hsri3d/output/exact_decimal.h"
 
 namespace hsri3d {
 namespace {

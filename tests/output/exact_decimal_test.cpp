@@ -1,14 +1,17 @@
-// ten_digits against the general-precision formatter and the decimal parser it stands in for:
-// where it answers, the same text as "%.10g" (std::to_chars, general, precision 10) and the same
-// double as reading that text back (std::from_chars), bit for bit; and it answers for nearly
+// The exact decimal digits against the formatters they stand in for: fixed_decimals and
+// significant_digits against std::to_chars with a precision (printf's %.*f and %.*e), ties to
+// even included; ten_digits against "%.10g" (std::to_chars, general, precision 10) and the
+// double that text reads back as (std::from_chars), bit for bit; and each answers for nearly
 // every value a run produces.
-#include "hsri3d/output/ten_digits.h"
+#include "hsri3d/output/exact_decimal.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -128,6 +131,77 @@ TEST(TenDigits, ShortDecimalsAndNearTies) {
     }
   }
   EXPECT_GT(answered, total / 3);  // those within 1e-10 .. 1e10
+}
+
+// The digits std::to_chars writes, without sign, point and exponent, and its exponent.
+std::string to_chars_digits(double v, std::chars_format format, int precision, int* exponent) {
+  char buf[512];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, format, precision);
+  std::string digits;
+  const char* p = buf;
+  for (; p < r.ptr && *p != 'e'; ++p)
+    if (*p >= '0' && *p <= '9') digits += *p;
+  if (exponent) *exponent = p < r.ptr ? std::atoi(p + 1) : 0;
+  return digits;
+}
+
+void check_fixed(double a, int decimals, int* answered) {
+  std::uint64_t scaled;
+  if (!fixed_decimals(a, decimals, scaled)) return;
+  ++*answered;
+  std::string expected = to_chars_digits(a, std::chars_format::fixed, decimals, nullptr);
+  expected.erase(0, std::min(expected.find_first_not_of('0'), expected.size() - 1));
+  ASSERT_EQ(std::to_string(scaled), expected) << a << " F." << decimals;
+}
+
+void check_significant(double a, int precision, int* answered) {
+  std::uint64_t digits;
+  int exponent;
+  if (!significant_digits(a, precision, digits, exponent)) return;
+  ++*answered;
+  int expected_exponent;
+  const std::string expected =
+      to_chars_digits(a, std::chars_format::scientific, precision - 1, &expected_exponent);
+  ASSERT_EQ(std::to_string(digits), expected) << a << " E." << precision;
+  ASSERT_EQ(exponent, expected_exponent) << a << " E." << precision;
+}
+
+TEST(ExactDecimal, FixedAndSignificantDigitsAsToCharsWritesThem) {
+  std::mt19937_64 rng(1971);
+  std::uniform_real_distribution<double> decade(-12.0, 10.0);
+  int fixed = 0, significant = 0, total = 0, below = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double a =
+        std::pow(10.0, decade(rng)) * (1.0 + static_cast<double>(rng() >> 11) * 0x1p-53);
+    for (int d : {0, 1, 2, 3, 4, 6, 9}) check_fixed(a, d, &fixed);
+    for (int p : {1, 2, 4, 5, 8, 10}) check_significant(a, p, &significant);
+    ++total;
+    below += a < 1e10;
+  }
+  // Fixed: every value below 1e10; significant: those from 1e-10 (a tenth are below).
+  EXPECT_EQ(fixed, 7 * below);
+  EXPECT_GT(below, total * 9 / 10);
+  EXPECT_GT(significant, 6 * total * 8 / 10);
+}
+
+TEST(ExactDecimal, ExactTiesGoToEven) {
+  int n = 0;
+  // Dyadic values whose decimal expansion ends in 5 at the rounded digit: exact ties.
+  for (const double a : {0.125, 0.375, 2.5, 3.5, 0.5, 1.5, 1234567890.5, 9999999999.5, 0.0625, 8.5,
+                         0.15625, 1e-10 * 0.0 + 7.8125e-3}) {
+    for (int d = 0; d <= 9; ++d) check_fixed(a, d, &n);
+    for (int p = 1; p <= 10; ++p) check_significant(a, p, &n);
+  }
+  EXPECT_EQ(n, 12 * 20);
+  std::uint64_t q;
+  ASSERT_TRUE(fixed_decimals(0.125, 2, q));
+  EXPECT_EQ(q, 12u);  // 0.12|5 to even
+  ASSERT_TRUE(fixed_decimals(0.375, 2, q));
+  EXPECT_EQ(q, 38u);
+  int e;
+  ASSERT_TRUE(significant_digits(9.5, 1, q, e));
+  EXPECT_EQ(q, 1u);  // 9|.5 rounds to even 10: one digit more, 1 x 10^1
+  EXPECT_EQ(e, 1);
 }
 
 }  // namespace
