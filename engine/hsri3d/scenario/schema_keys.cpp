@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <string_view>
 
 #include "hsri3d/deck/fields.h"
 
@@ -91,17 +92,16 @@ std::vector<KeyPattern> make_patterns() {
   return out;
 }
 
-// The step of `full` after `prefix` ("" when `full` is not under it).
-std::string next_step(const std::string& full, const std::string& prefix) {
+// The step of `full` after `prefix` ("" when `full` is not under it), a view into `full`.
+std::string_view next_step(std::string_view full, std::string_view prefix) {
   std::size_t start = 0;
   if (!prefix.empty()) {
-    if (full.size() <= prefix.size() || full.compare(0, prefix.size(), prefix) != 0) return "";
-    if (full[prefix.size()] == '[') return "";
-    if (full[prefix.size()] != '.') return "";
+    if (full.size() <= prefix.size() || full.compare(0, prefix.size(), prefix) != 0) return {};
+    if (full[prefix.size()] != '.') return {};  // "[": an index, not a key
     start = prefix.size() + 1;
   }
   const auto end = full.find_first_of(".[", start);
-  return full.substr(start, end == std::string::npos ? std::string::npos : end - start);
+  return full.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
 }
 
 }  // namespace
@@ -132,16 +132,19 @@ const std::vector<KeyPattern>& deck_key_patterns() {
 
 std::vector<std::string> keys_under(const std::string& pattern) {
   std::vector<std::string> out;
-  auto add = [&](const std::string& k) {
-    if (!k.empty() && std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+  // Consecutive patterns mostly share their step (a card's fields): compared with the last one
+  // added first, the list searched only for a new one.
+  auto add = [&](std::string_view k) {
+    if (k.empty() || (!out.empty() && out.back() == k)) return;
+    if (std::find(out.begin(), out.end(), k) == out.end()) out.emplace_back(k);
   };
-  std::string deck_pattern = pattern;
+  std::string_view deck_pattern = pattern;
   if (pattern.empty()) {
     add("hsri3d_scenario");
     add("units");
     add("runs");
   } else if (pattern.rfind("runs[]", 0) == 0) {
-    deck_pattern = pattern.size() > 7 ? pattern.substr(7) : "";
+    deck_pattern = pattern.size() > 7 ? deck_pattern.substr(7) : std::string_view{};
   }
   for (const KeyPattern& p : deck_key_patterns()) add(next_step(p.pattern, deck_pattern));
   return out;
