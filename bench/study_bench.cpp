@@ -68,19 +68,32 @@ namespace {
 
 // The study's own cost per run besides the simulation: the run's scenario text compiled to its
 // Model (the scenario reader and deck compiler, with their checks).
+// As a study's threads build it: the values set into the thread's parsed copy of the base.
 void BM_StudyRunModel(benchmark::State& state) {
+  const PreparedStudy& p = prepared();
+  StudyBase::Workspace workspace = p.base->workspace();
+  std::size_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(p.base->model_for(p.runs[i++ % p.runs.size()].values, workspace));
+}
+BENCHMARK(BM_StudyRunModel)->Unit(benchmark::kMillisecond);
+
+// From the run's own scenario text, parsed each time (how it was built before the workspaces).
+void BM_StudyRunModelFromText(benchmark::State& state) {
   const PreparedStudy& p = prepared();
   std::size_t i = 0;
   for (auto _ : state)
     benchmark::DoNotOptimize(p.base->model_for(p.runs[i++ % p.runs.size()].values));
 }
-BENCHMARK(BM_StudyRunModel)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StudyRunModelFromText)->Unit(benchmark::kMillisecond);
 
 // One run as the study makes it: Model, simulation with its steps, injury, responses.
 void BM_StudyExecuteRun(benchmark::State& state) {
   const PreparedStudy& p = prepared();
+  StudyBase::Workspace workspace = p.base->workspace();
   std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(execute_run(p, p.runs[i++ % p.runs.size()]));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(execute_run(p, p.runs[i++ % p.runs.size()], workspace));
 }
 BENCHMARK(BM_StudyExecuteRun)->Unit(benchmark::kMillisecond);
 

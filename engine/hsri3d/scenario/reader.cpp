@@ -436,9 +436,12 @@ std::vector<CardRecord> cards_from_scenario(const std::string& text, const std::
   return reader.read(root);
 }
 
-DeckSet read_scenario_text(const std::string& text, const std::string& name) {
-  DiagnosticList read;
-  std::vector<CardRecord> cards = cards_from_scenario(text, name, read);
+namespace {
+
+// The decks of the card records a scenario gave, with the reader's problems (`read`) and the
+// compiler's merged in the order of the file; throws DeckError when there is an error.
+DeckSet compile_scenario_cards(std::vector<CardRecord> cards, const DiagnosticList& read,
+                               const std::string& name) {
   DiagnosticList compiled;
   DeckSet set;
   if (!cards.empty()) set = compile_card_records(std::move(cards), name, compiled);
@@ -474,6 +477,21 @@ DeckSet read_scenario_text(const std::string& text, const std::string& name) {
   for (const auto& d : items)
     if (!d.is_error()) set.warnings.push_back(d);
   return set;
+}
+
+}  // namespace
+
+DeckSet read_scenario_text(const std::string& text, const std::string& name) {
+  DiagnosticList read;
+  std::vector<CardRecord> cards = cards_from_scenario(text, name, read);
+  return compile_scenario_cards(std::move(cards), read, name);
+}
+
+DeckSet read_scenario_node(const YAML::Node& root, const std::string& name) {
+  DiagnosticList read;
+  scenario::Reader reader(name, read);
+  std::vector<CardRecord> cards = reader.read(root);
+  return compile_scenario_cards(std::move(cards), read, name);
 }
 
 std::string deck_from_scenario(const std::string& text, const std::string& name) {

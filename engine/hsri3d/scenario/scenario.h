@@ -14,6 +14,10 @@
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/deck/diagnostic.h"
 
+namespace YAML {
+class Node;
+}
+
 namespace hsri3d {
 
 enum class ScenarioUnits { Report, SI };
@@ -33,6 +37,9 @@ std::vector<CardRecord> cards_from_scenario(const std::string& text, const std::
 
 // Reads a scenario and compiles its decks; throws DeckError with every problem of the file.
 DeckSet read_scenario_text(const std::string& text, const std::string& name);
+// The same from the scenario already parsed (a study sets its runs' values into one parsed copy
+// of its base instead of parsing each run's text, study/variant.h).
+DeckSet read_scenario_node(const YAML::Node& root, const std::string& name);
 
 // Reads a deck file or a scenario file, told apart by the content.
 DeckSet read_model_file(const std::string& path, const std::map<int, std::string>& units = {});

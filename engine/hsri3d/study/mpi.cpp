@@ -202,13 +202,14 @@ StudySummary worker(const PreparedStudy& prepared) {
   share_error(error);
   if (!error.empty()) throw StudyError(error);
   StudySummary summary;
+  StudyBase::Workspace workspace;
   for (;;) {
     std::int64_t number = -1;
     MPI_Recv(&number, 1, MPI_INT64_T, 0, kTagRun, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (number < 0) break;
     // Run numbers are the design's positions from 1 (plan_runs).
     const RunRecord rec =
-        execute_run(prepared, prepared.runs[static_cast<std::size_t>(number - 1)]);
+        execute_run(prepared, prepared.runs[static_cast<std::size_t>(number - 1)], workspace);
     ++summary.done;
     Bytes b = pack(rec);
     MPI_Send(b.data.data(), static_cast<int>(b.data.size()), MPI_CHAR, 0, kTagRecord,

@@ -24,17 +24,19 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Runs `work(i)` for i in [0, n) on `jobs` threads, each taking the next index; stops taking
+// Runs `work(i, workspace)` for i in [0, n) on `jobs` threads, each taking the next index, each
+// with its own parsed copy of the study's base (made at the thread's first run); stops taking
 // new ones once `stop` is set.
 template <class Stop, class Work>
 void parallel_for(std::size_t n, int jobs, Stop&& stop, Work&& work) {
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
+    StudyBase::Workspace workspace;
     for (;;) {
       if (stop()) return;
       const std::size_t i = next.fetch_add(1);
       if (i >= n) return;
-      work(i);
+      work(i, workspace);
     }
   };
   std::vector<std::thread> pool;
@@ -63,13 +65,13 @@ void check_runs(const PreparedStudy& prepared, const std::vector<PlannedRun>& ru
   std::string message;
   parallel_for(
       runs.size(), jobs, [] { return false; },
-      [&](std::size_t i) {
+      [&](std::size_t i, StudyBase::Workspace& workspace) {
         {
           std::lock_guard<std::mutex> lock(m);
           if (i > first_bad) return;
         }
         try {
-          (void)prepared.base->model_for(runs[i].values);
+          (void)prepared.base->model_for(runs[i].values, workspace);
         } catch (const StudyError& e) {
           std::lock_guard<std::mutex> lock(m);
           if (i < first_bad) {
@@ -81,13 +83,14 @@ void check_runs(const PreparedStudy& prepared, const std::vector<PlannedRun>& ru
   if (first_bad < runs.size()) throw StudyError(message);
 }
 
-RunRecord execute_run(const PreparedStudy& prepared, const PlannedRun& run) {
+RunRecord execute_run(const PreparedStudy& prepared, const PlannedRun& run,
+                      StudyBase::Workspace& workspace) {
   const Clock::time_point t0 = Clock::now();
   RunRecord rec;
   rec.run = run.number;
   rec.responses.assign(prepared.study.responses.size(), std::nullopt);
   try {
-    const Model model = prepared.base->model_for(run.values);
+    const Model model = prepared.base->model_for(run.values, workspace);
     RunOptions options;
     const bool injury = needs_injury(prepared.study.responses);
     options.record_steps = injury;
@@ -152,8 +155,8 @@ StudySummary run_study(const PreparedStudy& prepared, const std::string& db_path
   std::atomic<bool> abort{false};  // the database cannot be written: start no more runs
   auto stop = [&] { return abort.load() || (options.stop && options.stop->load()); };
   std::thread computing([&] {
-    parallel_for(todo.size(), options.jobs, stop, [&](std::size_t i) {
-      RunRecord rec = execute_run(prepared, todo[i]);
+    parallel_for(todo.size(), options.jobs, stop, [&](std::size_t i, StudyBase::Workspace& w) {
+      RunRecord rec = execute_run(prepared, todo[i], w);
       std::lock_guard<std::mutex> lock(m);
       finished.push_back(std::move(rec));
       ready.notify_one();

@@ -58,8 +58,10 @@ void check_runs(const PreparedStudy& prepared, const std::vector<PlannedRun>& ru
 
 // One run: its Model, the simulation, the injury evaluation when needed, the responses and the
 // requested time histories. Never throws: a fatal error of the run (Table 19) is a stopped run
-// with its message, anything else a failed one.
-RunRecord execute_run(const PreparedStudy& prepared, const PlannedRun& run);
+// with its message, anything else a failed one. `workspace`: the thread's parsed copy of the
+// base (StudyBase::Workspace, made at the first run of the thread when empty).
+RunRecord execute_run(const PreparedStudy& prepared, const PlannedRun& run,
+                      StudyBase::Workspace& workspace);
 
 // The runs of `db` not yet recorded, in order.
 std::vector<PlannedRun> pending_runs(const PreparedStudy& prepared, const Database& db,

@@ -130,7 +130,7 @@ StudyBase::StudyBase(Study& study) : name_(study.base_path) {
         throw StudyError(par.where, "the base's " + path +
                                         " must be written plainly (unquoted, on one line) for a "
                                         "study to vary it");
-      spans_.push_back({pos, n.Scalar().size(), p});
+      spans_.push_back({pos, n.Scalar().size(), p, path});
     }
     if (par.unit.empty()) {
       if (first_unit) par.unit = first_unit->symbol;
@@ -160,25 +160,31 @@ StudyBase::StudyBase(Study& study) : name_(study.base_path) {
   parameters_ = study.parameters;
 }
 
+std::string StudyBase::value_text(std::size_t parameter, double value) const {
+  const Parameter& p = parameters_[parameter];
+  // The shortest text that reads back as the same double.
+  std::string text = fmt::format("{}", value);
+  if (!p.unit.empty()) text += " " + p.unit;
+  return text;
+}
+
 std::string StudyBase::scenario_for(const std::vector<double>& values) const {
   std::string out;
   out.reserve(text_.size() + 16 * spans_.size());
   std::size_t at = 0;
   for (const Span& s : spans_) {
     out.append(text_, at, s.begin - at);
-    const Parameter& p = parameters_[s.parameter];
-    // The shortest text that reads back as the same double.
-    out += fmt::format("{}", values[s.parameter]);
-    if (!p.unit.empty()) out += " " + p.unit;
+    out += value_text(s.parameter, values[s.parameter]);
     at = s.begin + s.size;
   }
   out.append(text_, at, std::string::npos);
   return out;
 }
 
-Model StudyBase::model_for(const std::vector<double>& values) const {
-  const std::string text = scenario_for(values);
-  double amplitude = 1.0, time = 1.0;
+void StudyBase::pulse_scales(const std::vector<double>& values, double& amplitude,
+                             double& time) const {
+  amplitude = 1.0;
+  time = 1.0;
   for (std::size_t p = 0; p < parameters_.size(); ++p) {
     const Parameter& par = parameters_[p];
     if (par.kind == Parameter::Kind::Path) continue;
@@ -187,29 +193,81 @@ Model StudyBase::model_for(const std::vector<double>& values) const {
                        fmt::format("{} = {}: a pulse scale must be positive", par.name, values[p]));
     (par.kind == Parameter::Kind::PulseAmplitude ? amplitude : time) *= values[p];
   }
+}
+
+void StudyBase::refuse(const std::vector<double>& values, const DeckError& e) const {
+  // Name the parameter whose path the reader complains of, with the value it was given.
+  std::string message;
+  StudyPlace where = parameters_.empty() ? StudyPlace{} : parameters_[0].where;
+  for (const DeckDiagnostic& d : e.diagnostics()) {
+    if (!d.is_error()) continue;
+    for (const Parameter& par : parameters_)
+      for (const std::string& path : par.paths)
+        if (d.key == path) where = par.where;
+    message += (message.empty() ? "" : "; ") + (d.key.empty() ? "" : d.key + ": ") + d.message;
+  }
+  std::string given;
+  for (std::size_t p = 0; p < values.size(); ++p)
+    given += fmt::format("{}{} = {}{}", p ? ", " : "", parameters_[p].name, values[p],
+                         parameters_[p].unit.empty() ? "" : " " + parameters_[p].unit);
+  throw StudyError(where, "the values " + given + " are not acceptable: " + message);
+}
+
+Model StudyBase::model_for(const std::vector<double>& values) const {
+  const std::string text = scenario_for(values);
+  double amplitude = 1.0, time = 1.0;
+  pulse_scales(values, amplitude, time);
   Model m;
   try {
     DeckSet set = read_scenario_text(text, name_);
     m = std::move(set.decks.front());
   } catch (const DeckError& e) {
-    // Name the parameter whose path the reader complains of, with the value it was given.
-    std::string message;
-    StudyPlace where = parameters_.empty() ? StudyPlace{} : parameters_[0].where;
-    for (const DeckDiagnostic& d : e.diagnostics()) {
-      if (!d.is_error()) continue;
-      for (const Parameter& par : parameters_)
-        for (const std::string& path : par.paths)
-          if (d.key == path) where = par.where;
-      message += (message.empty() ? "" : "; ") + (d.key.empty() ? "" : d.key + ": ") + d.message;
-    }
-    std::string given;
-    for (std::size_t p = 0; p < values.size(); ++p)
-      given += fmt::format("{}{} = {}{}", p ? ", " : "", parameters_[p].name, values[p],
-                           parameters_[p].unit.empty() ? "" : " " + parameters_[p].unit);
-    throw StudyError(where, "the values " + given + " are not acceptable: " + message);
+    refuse(values, e);
   }
   scale_pulses(m, amplitude, time);
   m.scenario = text;
+  return m;
+}
+
+// The parsed base and, for each span, its node in it.
+struct StudyBase::Workspace::Parsed {
+  YAML::Node root;
+  std::vector<YAML::Node> values;
+};
+
+StudyBase::Workspace::Workspace() = default;
+StudyBase::Workspace::~Workspace() = default;
+StudyBase::Workspace::Workspace(Workspace&&) noexcept = default;
+StudyBase::Workspace& StudyBase::Workspace::operator=(Workspace&&) noexcept = default;
+
+StudyBase::Workspace StudyBase::workspace() const {
+  Workspace w;
+  w.parsed_ = std::make_unique<Workspace::Parsed>();
+  w.parsed_->root = YAML::Load(text_);  // parsed without error by the constructor
+  for (const Span& s : spans_) {
+    std::string problem;
+    w.parsed_->values.push_back(node_at(w.parsed_->root, s.path, problem));
+  }
+  return w;
+}
+
+Model StudyBase::model_for(const std::vector<double>& values, Workspace& workspace) const {
+  if (!workspace.ready()) workspace = this->workspace();
+  double amplitude = 1.0, time = 1.0;
+  pulse_scales(values, amplitude, time);
+  // Each value as the text scenario_for writes in its place; the node keeps its place in the
+  // base (line and column), as the run's text would have it.
+  for (std::size_t k = 0; k < spans_.size(); ++k)
+    workspace.parsed_->values[k] = value_text(spans_[k].parameter, values[spans_[k].parameter]);
+  Model m;
+  try {
+    DeckSet set = read_scenario_node(workspace.parsed_->root, name_);
+    m = std::move(set.decks.front());
+  } catch (const DeckError& e) {
+    refuse(values, e);
+  }
+  scale_pulses(m, amplitude, time);
+  m.scenario = scenario_for(values);
   return m;
 }
 
