@@ -114,9 +114,19 @@ std::string format_exponent(double value, int digits, ExponentSign sign, char le
 }
 
 std::string right_justify(const std::string& text, int width) {
+  std::string out;
+  append_right_justified(out, text, width);
+  return out;
+}
+
+void append_right_justified(std::string& out, const std::string& text, int width) {
   const int n = static_cast<int>(text.size());
-  if (n > width) return std::string(width > 0 ? width : 0, '*');
-  return std::string(width - n, ' ') + text;
+  if (n > width) {
+    out.append(static_cast<std::size_t>(width > 0 ? width : 0), '*');
+    return;
+  }
+  out.append(static_cast<std::size_t>(width - n), ' ');
+  out += text;
 }
 
 std::string left_justify(const std::string& text, int width) {

@@ -33,6 +33,8 @@ std::string format_exponent(double value, int digits = 4, ExponentSign sign = Ex
 
 // Right-justifies text in a field of `width` characters; asterisks when it does not fit.
 std::string right_justify(const std::string& text, int width);
+// The same appended to `out` (a printed line built field by field).
+void append_right_justified(std::string& out, const std::string& text, int width);
 std::string left_justify(const std::string& text, int width);
 // Centres text in `width` characters (extra space on the right); truncates when longer.
 std::string center(const std::string& text, int width);

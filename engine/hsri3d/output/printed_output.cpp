@@ -65,7 +65,7 @@ void write_table_page(PageWriter& pages, const TablePage& page, const RunResult&
   for (std::size_t i = range.first; i <= range.last && i < run.points.size(); ++i) {
     const PrintPoint& p = run.points[i];
     std::string line;
-    for (const auto& c : page.columns) line += right_justify(c.column.printed(p), c.width);
+    for (const auto& c : page.columns) append_right_justified(line, c.column.printed(p), c.width);
     write_line(pages, line);
   }
 }
