@@ -11,8 +11,22 @@ namespace {
 // is). False, with nothing appended, for a string with any other byte: nlohmann then checks its
 // UTF-8 and escapes it.
 bool append_ascii_string(std::string& out, std::string_view s) {
-  for (const char ch : s)
-    if (static_cast<unsigned char>(ch) >= 0x80) return false;
+  // One pass for the common case, a string with nothing to escape.
+  std::size_t plain = 0;
+  while (plain < s.size()) {
+    const auto c = static_cast<unsigned char>(s[plain]);
+    if (c < 0x20 || c == '"' || c == '\\' || c >= 0x80) break;
+    ++plain;
+  }
+  if (plain == s.size()) {
+    out.reserve(out.size() + s.size() + 2);
+    out += '"';
+    out += s;
+    out += '"';
+    return true;
+  }
+  for (std::size_t i = plain; i < s.size(); ++i)
+    if (static_cast<unsigned char>(s[i]) >= 0x80) return false;
   out += '"';
   std::size_t run = 0;  // start of the bytes not yet appended
   for (std::size_t i = 0; i < s.size(); ++i) {
