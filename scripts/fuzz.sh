@@ -25,7 +25,7 @@ declare -A seeds=(
   [movie_file]="tests/fixtures/results/*.movie"
   [peek_file]="tests/fixtures/pictures/*.peek"
   [boundary_file]="tests/fixtures/pictures/*.bounds"
-  [talk3]="tests/fixtures/talk3/*.txt"
+  [talk3]="tests/fixtures/talk3/*.txt tests/fixtures/fuzz/talk3/*"
   [scenario]="examples/*.yaml tests/fixtures/scenarios/*.yaml"
   [study_file]="examples/*_study.yaml tests/fixtures/fuzz/study/*"
 )

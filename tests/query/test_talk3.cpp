@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <sstream>
 
 #include "hsri3d/output/results_json.h"
@@ -219,6 +220,39 @@ TEST(Talk3, TheEndOfTheTerminalInputIsDone) {
   std::ostringstream out;
   EXPECT_NO_THROW(converse(r, in, out));
   EXPECT_NE(out.str().find("ENTER VARIABLE NUMBERS\n(   )(   )\n"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hsri3d
+
+namespace hsri3d {
+namespace {
+
+using namespace query;
+
+// Found by the talk3 fuzzer (docs/reliability.md): a contact request's maximum number of lines
+// of 777777777777777 was converted to int, undefined beyond its range. The I3 field holds at
+// most 999; the answer is refused and asked again (conversational) or stops the file (line
+// named), and no other answer's number is converted before its range is checked.
+TEST(Talk3, AMaximumOfLinesBeyondTheI3FieldIsRefused) {
+  const ResultsFile r =
+      read_results(std::string(HSRI3D_SOURCE_DIR) + "/tests/fixtures/results/a045_short.json");
+  std::ifstream found(std::string(HSRI3D_SOURCE_DIR) +
+                      "/tests/fixtures/fuzz/talk3/max_lines_beyond_int.txt");
+  std::stringstream in;
+  in << found.rdbuf();
+  ASSERT_FALSE(in.str().empty());
+  std::ostringstream out;
+  EXPECT_NO_THROW(converse(r, in, out));
+  EXPECT_NE(out.str().find("777777777777777 lines: the most an I3 field holds is 999"),
+            std::string::npos)
+      << out.str();
+  EXPECT_EQ(instruction_error("2\n5\n0\n0 0.02 1000\n"),
+            "insts.txt line 4: 1000 lines: the most an I3 field holds is 999 (the answer to "
+            "'ENTER TIME INTERVAL', format (5X,F7.5,4X,F7.5,5X,I3))");
+  EXPECT_EQ(instruction_error("99999999999999999\n")
+                .find("insts.txt line 1: 1e+17 is not 1, 2, 3, 4 or 5"),
+            0u);
 }
 
 }  // namespace

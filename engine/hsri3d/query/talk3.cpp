@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <tuple>
@@ -30,9 +32,20 @@ class InstructionError : public QueryError {
 
 using Check = std::function<std::string(const std::vector<double>&)>;
 
+// A whole-number answer as an integer. The answers are read as doubles, and one beyond the
+// range of the integer (a fuzzed "777777777777777" lines) would make the conversion undefined:
+// it is clamped to +-2^62, which no check accepts. Messages quote the answer itself
+// (fmt's shortest form: "7", "777777777777777", "1e+20").
+long whole(double x) {
+  constexpr double kLimit = 4611686018427387904.0;  // 2^62
+  return std::isnan(x) ? 0 : static_cast<long>(std::clamp(x, -kLimit, kLimit));
+}
+
 std::string variable_check(const std::vector<double>& v) {
   for (double x : v) {
-    std::string why = channels::why_not_a_channel(static_cast<long>(x));
+    if (std::abs(x) >= 1e15)
+      return fmt::format("{} is not a variable number: use 1-109, a contact code 1CCEEQ", x);
+    std::string why = channels::why_not_a_channel(whole(x));
     if (!why.empty()) return why;
   }
   return "";
@@ -40,7 +53,7 @@ std::string variable_check(const std::vector<double>& v) {
 
 Check range(long lo, long hi, std::string what) {
   return [lo, hi, what](const std::vector<double>& v) -> std::string {
-    if (v[0] < lo || v[0] > hi) return fmt::format("{} is not {}", static_cast<long>(v[0]), what);
+    if (v[0] < lo || v[0] > hi) return fmt::format("{} is not {}", v[0], what);
     return "";
   };
 }
@@ -150,8 +163,7 @@ class Session {
         {"ENTER ELLIPSOID NUMBER"}, "(I2)", 1,
         [&](const std::vector<double>& v) -> std::string {
           if (v[0] < 0 || v[0] > kMaxEllipsoids)
-            return fmt::format("{} is not an ellipsoid number from 0 to {}",
-                               static_cast<long>(v[0]), kMaxEllipsoids);
+            return fmt::format("{} is not an ellipsoid number from 0 to {}", v[0], kMaxEllipsoids);
           if (v[0] == 0 && q.contact == 0)
             return "the contact number and the ellipsoid number cannot both be 0";
           return "";
@@ -160,18 +172,21 @@ class Session {
     auto v = ask(
         {"ENTER TIME INTERVAL", kContactIntervalBox}, "(5X,F7.5,4X,F7.5,5X,I3)", 3,
         [](const std::vector<double>& x) -> std::string {
-          return x[2] < 0 ? "the maximum number of lines cannot be negative" : "";
+          if (x[2] < 0) return "the maximum number of lines cannot be negative";
+          // The report's I3 field: at most 999 lines (0: no limit).
+          if (x[2] > 999) return fmt::format("{} lines: the most an I3 field holds is 999", x[2]);
+          return "";
         },
         "ENTER TIME INTERVAL");
     q.from = v[0];
     q.to = v[1];
-    q.max_lines = static_cast<int>(v[2]);
+    q.max_lines = static_cast<int>(whole(v[2]));
     print(out_, query::contact(r_, q));
   }
 
   void complex() {
     ComplexRequest q;
-    q.decision = static_cast<long>(
+    q.decision = whole(
         ask({"ENTER DECISION VARIABLE"}, "(I10)", 1, variable_check, "ENTER DECISION VARIABLE")[0]);
     q.value = ask({"ENTER COMPARISON VALUE"}, "(F15.8)", 1, nullptr, "ENTER COMPARISON VALUE")[0];
     q.mode = static_cast<Comparison>(
@@ -210,7 +225,7 @@ void converse(const ResultsFile& results, std::istream& terminal, std::ostream& 
       if (v == 6 || v == 7)
         mode = static_cast<int>(v);
       else
-        out << " ?? " << static_cast<long>(v) << " is neither 6 nor 7 - ANSWER AGAIN\n";
+        out << fmt::format(" ?? {} is neither 6 nor 7 - ANSWER AGAIN\n", v);
     } catch (const AnswerError& e) {
       out << " ?? " << e.what() << " - ANSWER AGAIN\n";
     }
