@@ -250,6 +250,9 @@ TEST(Talk3, AMaximumOfLinesBeyondTheI3FieldIsRefused) {
   EXPECT_EQ(instruction_error("2\n5\n0\n0 0.02 1000\n"),
             "insts.txt line 4: 1000 lines: the most an I3 field holds is 999 (the answer to "
             "'ENTER TIME INTERVAL', format (5X,F7.5,4X,F7.5,5X,I3))");
+  EXPECT_EQ(instruction_error("1\n1\n99999999999999999\n")
+                .find("insts.txt line 3: 1e+17 is not a variable number: use 1-109"),
+            0u);
   EXPECT_EQ(instruction_error("99999999999999999\n")
                 .find("insts.txt line 1: 1e+17 is not 1, 2, 3, 4 or 5"),
             0u);

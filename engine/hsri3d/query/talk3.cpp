@@ -43,9 +43,9 @@ long whole(double x) {
 
 std::string variable_check(const std::vector<double>& v) {
   for (double x : v) {
-    if (std::abs(x) >= 1e15)
-      return fmt::format("{} is not a variable number: use 1-109, a contact code 1CCEEQ", x);
     std::string why = channels::why_not_a_channel(whole(x));
+    // Beyond the clamp the message names the answer, not the clamped number ("<n> is not ...").
+    if (!why.empty() && std::abs(x) >= 1e15) why = fmt::format("{}", x) + why.substr(why.find(' '));
     if (!why.empty()) return why;
   }
   return "";
