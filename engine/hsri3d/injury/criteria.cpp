@@ -324,8 +324,8 @@ HicResult hic(const Series& a_g, double L) {
   // (B), first kind, for every row at once before any bound: the windows t1 = t[r], t2 = t1 + L
   // (t2's segment found by a pointer that only moves on). Full-width windows near the peak are
   // a good part of the best one, so most rows' bounds are beaten by them before their dearer
-  // bound is worked out, and they need not be sorted (the search below considers these windows
-  // again, which changes nothing).
+  // bound is worked out, and they need not be sorted. The search below does not consider them
+  // again.
   for (std::size_t r = 0, j = 0; r < rows && t[r] + L <= t.back(); ++r) {
     while (j + 2 < n && t[j + 1] <= t[r] + L) ++j;
     while (j > 0 && p.h(j) <= 0.0) --j;  // as segment_of: a segment of positive length
@@ -374,11 +374,8 @@ HicResult hic(const Series& a_g, double L) {
     // (A) both ends at samples
     for (std::size_t q = r + 1; q < n && t[q] - t[r] <= Lw; ++q)
       best.consider(t[r], p.C[r], t[q], p.C[q]);
-    // (B) one end at a sample, the other a full window away
-    if (t[r] + L <= t.back()) {
-      const std::size_t j = p.segment_of(t[r] + L);
-      best.consider(t[r], p.C[r], t[r] + L, p.I(j, t[r] + L - t[j]));
-    }
+    // (B) one end at a sample, the other a full window away: t1 = t[r] was considered for every
+    // row before the bounds; here t2 = t[i] with t1 = t[i] - L in this row.
     for (std::size_t b = back_first[r]; b < back_first[r + 1]; ++b) {
       const std::size_t i = back_samples[b];
       best.consider(t[i] - L, p.I(r, t[i] - L - t[r]), t[i], p.C[i]);
