@@ -1,4 +1,4 @@
-// JsonWriter and json_text against nlohmann's own dump: the same bytes for every kind of value,
+// JsonWriter against nlohmann's own dump: the same bytes for every kind of value,
 // every indent and both object orders.
 #include "hsri3d/output/json_writer.h"
 
@@ -56,6 +56,14 @@ double random_double(std::mt19937_64& rng) {
   if (rng() % 3 == 0) return special[rng() % std::size(special)];
   return std::ldexp(static_cast<double>(rng() >> 11) * 0x1p-53 - 0.5,
                     static_cast<int>(rng() % 61) - 30);
+}
+
+// A whole tree handed to the writer at the top: the text of j.dump(indent).
+template <class Json>
+std::string json_text(const Json& j, int indent = -1) {
+  JsonWriter w(indent);
+  w.value(j);
+  return w.take();
 }
 
 template <class Json>

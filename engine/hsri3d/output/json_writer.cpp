@@ -248,15 +248,4 @@ JsonWriter& JsonWriter::value(const nlohmann::ordered_json& j) {
   return *this;
 }
 
-std::string json_text(const nlohmann::json& j, int indent) {
-  std::string out;
-  append_tree(out, j, indent, 0);
-  return out;
-}
-std::string json_text(const nlohmann::ordered_json& j, int indent) {
-  std::string out;
-  append_tree(out, j, indent, 0);
-  return out;
-}
-
 }  // namespace hsri3d

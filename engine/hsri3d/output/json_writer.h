@@ -70,8 +70,4 @@ class JsonWriter {
   bool after_key_ = false;
 };
 
-// The text nlohmann's j.dump(indent) gives, from the same walk.
-std::string json_text(const nlohmann::json& j, int indent = -1);
-std::string json_text(const nlohmann::ordered_json& j, int indent = -1);
-
 }  // namespace hsri3d
