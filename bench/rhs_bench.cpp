@@ -10,7 +10,10 @@
 namespace hsri3d::bench {
 namespace {
 
-void BM_RightHandSide(benchmark::State& state) {
+// `establishing`: false for a trial evaluation (the predictor's and the corrections' but the
+// last: about two of every three), true for one the integrator establishes, which also writes
+// the load-deflection memory to commit and the interaction records.
+void right_hand_side(benchmark::State& state, bool establishing) {
   const Model& m = sample_model();
   const ThreeSegmentOccupant occupant(m);
   State run_state = State::initial(occupant);
@@ -24,7 +27,7 @@ void BM_RightHandSide(benchmark::State& state) {
   const VecX z = integrator.z(), zd = integrator.zd();
   VecX zdd(z.size());
   for (auto _ : state) {
-    dynamics.accelerations(t, z, zd, zdd, false);
+    dynamics.accelerations(t, z, zd, zdd, establishing);
     benchmark::DoNotOptimize(zdd.data());
     benchmark::ClobberMemory();
   }
@@ -32,7 +35,10 @@ void BM_RightHandSide(benchmark::State& state) {
   state.counters["touching"] = double(established.contacts.interactions.size());
   state.counters["neck_stop_moment"] = established.joints[0].stop_moment.norm();
 }
+void BM_RightHandSide(benchmark::State& state) { right_hand_side(state, false); }
+void BM_RightHandSideEstablishing(benchmark::State& state) { right_hand_side(state, true); }
 BENCHMARK(BM_RightHandSide)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RightHandSideEstablishing)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace hsri3d::bench

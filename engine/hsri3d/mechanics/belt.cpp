@@ -24,8 +24,11 @@ void add_belt_forces(const Model& m, const ForceContext& ctx,
                      const BeltMemories& last, BeltMemories& next, Vec12& Q,
                      std::array<BeltState, kBeltSegments>& out,
                      std::vector<int>& negative_set_warnings) {
-  next = last;
-  negative_set_warnings.clear();
+  const bool record = ctx.record;
+  if (record) {
+    next = last;
+    negative_set_warnings.clear();
+  }
   DebugSink* dbg = ctx.debug;
   Vec12 QB = Vec12::Zero();
   for (int n = 0; n < kBeltSegments; ++n) {
@@ -49,8 +52,10 @@ void add_belt_forces(const Model& m, const ForceContext& ctx,
     st.rate = u.dot(p.velocity - ctx.vehicle.point_velocity(st.anchor));
     const LoadDeflectionResult r =
         load_deflection(b.law, last[n], st.deflection, st.rate, ctx.literal_negative_force_rule);
-    next[n] = r.next;
-    if (r.negative_permanent_deformation) negative_set_warnings.push_back(n + 1);
+    if (record) {
+      next[n] = r.next;
+      if (r.negative_permanent_deformation) negative_set_warnings.push_back(n + 1);
+    }
     st.force = r.force;
     // The belt pulls the attachment toward the anchor: Q = -F d l / d z, d l / dz = u^T J (2.6.6).
     if (st.force != 0.0)

@@ -102,10 +102,13 @@ void add_contact_forces(const Model& m, const ForceContext& ctx, const Interacti
 void add_contact_forces(const Model& m, const ContactPairs& pairs, const SurfacePlacements& placed,
                         const ForceContext& ctx, const InteractionMemories& last,
                         InteractionMemories& next, Vec12& Q, ContactOutcome& out) {
-  next.resize(pairs.size());
-  out.interactions.clear();
-  out.ellipsoid_force.fill(0.0);
-  out.negative_set_warnings.clear();
+  const bool record = ctx.record;
+  if (record) {
+    next.resize(pairs.size());
+    out.interactions.clear();
+    out.ellipsoid_force.fill(0.0);
+    out.negative_set_warnings.clear();
+  }
   DebugSink* dbg = ctx.debug;
   Vec12 QS = Vec12::Zero();
 
@@ -156,14 +159,24 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
       const ContactSurface& c = m.contacts[k];
       const SurfacePlacement& s = placed[k];
       const InteractionMemory& mem = last[q];
-      InteractionMemory& nm = next[q];
-      nm = mem;
+      // What this pair leaves to the next point if this one is established: untouched memory
+      // unless it touches (written only when the evaluation records).
+      auto not_touching = [&] {
+        if (!record) return;
+        InteractionMemory& nm = next[q];
+        nm = mem;
+        nm.touching = false;
+        nm.from_behind = false;
+      };
+      // A trial needs the forces alone. A pair that came from behind and touched at the last
+      // established point has none whether it still touches or not (no force until it is wholly
+      // in front again), so it needs nothing more.
+      if (!record && mem.touching && mem.from_behind) continue;
       // A centre farther in front of the plane than the largest semiaxis cannot touch it: the
       // same outcome as delta <= 0 below, without the support point.
       const double center_distance = s.normal.dot(center - s.corners[0]);
       if (bounded && center_distance > largest_semiaxis * (1.0 + 1e-12)) {
-        nm.touching = false;
-        nm.from_behind = false;
+        not_touching();
         continue;
       }
 
@@ -172,17 +185,20 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
       // -n is h = |D nb| and the support point is c - A^T D^2 nb / h.
       const Vec3 nb = A * s.normal;
       const double h = std::sqrt(nb.dot(D2.cwiseProduct(nb)));
-      if (h <= 0.0) continue;
+      if (h <= 0.0) {
+        if (record) next[q] = mem;
+        continue;
+      }
       const double delta = h - center_distance;
       if (delta <= 0.0) {
-        nm.touching = false;
-        nm.from_behind = false;
+        not_touching();
         continue;
       }
       // The penetration-limit test on first contact: a first deflection deeper than the limit
       // means the ellipsoid came from behind; no force until it is wholly in front again.
-      nm.from_behind = mem.touching ? mem.from_behind : (delta > c.penetration_limit);
-      nm.touching = true;
+      const bool from_behind = mem.touching ? mem.from_behind : (delta > c.penetration_limit);
+      // A trial needs the force alone, and a pair that came from behind has none.
+      if (!record && from_behind) continue;
 
       // Position and velocity of the material point; its Jacobian only where a force acts.
       const Vec3 r0_b = el.center_b - D2.cwiseProduct(nb) * (1.0 / h);
@@ -193,6 +209,8 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
       const double b1 = s.edge1.dot(d), b2 = s.edge2.dot(d);
       const double X = (s.g22 * b1 - s.g12 * b2) * s.inverse_det;
       const double Y = (s.g11 * b2 - s.g12 * b1) * s.inverse_det;
+      // Even where the edge effectiveness is 0 the force is found: 0 times a force that is
+      // not finite must stop the run (STATE NOT FINITE) in a trial as in an established point.
       const double effectiveness = edge_effectiveness(X, Y, c.edge_constant);
 
       // Deflection rate (2.5.23): the body point's velocity against the surface's at that
@@ -215,11 +233,13 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
       }
 
       double force = 0.0;
-      if (!nm.from_behind) {
+      LoadDeflectionMemory law_next = mem.law;
+      if (!from_behind) {
         const LoadDeflectionResult r =
             load_deflection(c.law, mem.law, delta, delta_dot, ctx.literal_negative_force_rule);
-        nm.law = r.next;
-        if (r.negative_permanent_deformation) out.negative_set_warnings.emplace_back(e + 1, k + 1);
+        law_next = r.next;
+        if (record && r.negative_permanent_deformation)
+          out.negative_set_warnings.emplace_back(e + 1, k + 1);
         // The effectiveness factor multiplies the whole force, spring and damping.
         force = effectiveness * r.force;
         // Lever arms (2.5.10)-(2.5.22): d delta / dz = -n . d x0 / dz at the material point.
@@ -238,6 +258,8 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
           dbg->line(10, 100 * (e + 1) + k + 1,
                     {delta, delta_dot, r.force, r.next.permanent_set, r.next.unloading_zero});
       }
+      if (!record) continue;
+      next[q] = InteractionMemory{law_next, true, from_behind};
       out.ellipsoid_force[e] += force;
 
       InteractionState& is = out.interactions.emplace_back();

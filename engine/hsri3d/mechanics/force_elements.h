@@ -22,6 +22,11 @@ struct ForceContext {
   const VehicleState& vehicle;
   bool literal_negative_force_rule = false;
   DebugSink* debug = nullptr;  // may be null
+  // Whether this evaluation may be established: then each element writes the memory to commit
+  // and its records (interactions, belt and joint states, warnings). A trial evaluation (the
+  // predictor's and the corrections' before the last) needs the forces alone; its memory and
+  // records would be thrown away, so they are not written.
+  bool record = true;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -99,6 +104,7 @@ struct ContactOutcome {
 
 // Adds Q_C for all ellipsoid-contact pairs; `next` receives the memory to commit (`last` and
 // `next` hold one memory per pair). The surfaces are placed at ctx's vehicle state (`placed`).
+// Without ctx.record, `next` and `out` are left as they are (Q alone is added to).
 void add_contact_forces(const Model& m, const ContactPairs& pairs, const SurfacePlacements& placed,
                         const ForceContext& ctx, const InteractionMemories& last,
                         InteractionMemories& next, Vec12& Q, ContactOutcome& out);
@@ -119,7 +125,8 @@ double belt_length(const BeltSegment& b, const BodyKinematics& body, const Vehic
 void set_belt_direction_angles(BeltState& st);
 
 // Adds Q_B (direction angles left at zero: set_belt_direction_angles). `initial_length` is l(0) for
-// each segment (deflection = l(t) - l(0) - slack).
+// each segment (deflection = l(t) - l(0) - slack). Without ctx.record, `next` and the warnings
+// are left as they are.
 void add_belt_forces(const Model& m, const ForceContext& ctx,
                      const std::array<double, kBeltSegments>& initial_length,
                      const BeltMemories& last, BeltMemories& next, Vec12& Q,

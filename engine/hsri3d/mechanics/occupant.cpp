@@ -124,7 +124,8 @@ const VehicleState& ThreeSegmentOccupant::vehicle_at(double t, OccupantWorkspace
 
 void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
                                     const ForceMemory& last, ForceMemory& next, Evaluation& ev,
-                                    OccupantWorkspace& ws, DebugSink* debug) const {
+                                    OccupantWorkspace& ws, DebugSink* debug,
+                                    bool establishing) const {
   // Run-away and singular angles (Table 19): stop with the report's message.
   for (int k = 3; k < kDof; ++k) {
     if (!std::isfinite(z[k]) || std::abs(z[k]) > 10.0)
@@ -196,7 +197,8 @@ void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
       }
   }
   // Stage 3: force elements, each adding to its own share of Q.
-  const ForceContext ctx{t, body, ev.vehicle, literal_negative_force_rule_, debug};
+  const ForceContext ctx{
+      t, body, ev.vehicle, literal_negative_force_rule_, debug, establishing || debug != nullptr};
   ev.QC.setZero();
   ev.QB.setZero();
   ev.QJ.setZero();

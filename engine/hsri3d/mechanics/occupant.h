@@ -80,9 +80,14 @@ class ThreeSegmentOccupant {
   // `debug` (may be null). Throws SimulationError on the fatal conditions of Table 19 (an angle
   // beyond ten radians, the Euler singularity, a mass matrix not positive definite) and
   // NonFiniteStateError when a force is not finite.
+  // A trial (`establishing` false, no debug sink) is an evaluation the integrator will not
+  // establish: it finds the accelerations (ev.zdd, the Q's, the segments' accelerations) and
+  // leaves `next`, the contact interactions, the belts' memories and the warnings of `ev` as they
+  // were, since they would be thrown away. With a debug sink every evaluation records, so that its
+  // printout is that of every evaluation.
   void evaluate(double t, const Vec12& z, const Vec12& zd, const ForceMemory& last,
                 ForceMemory& next, Evaluation& ev, OccupantWorkspace& ws,
-                DebugSink* debug = nullptr) const;
+                DebugSink* debug = nullptr, bool establishing = true) const;
 
   const Model& model() const { return model_; }
   const BodyGeometry& geometry() const { return geometry_; }

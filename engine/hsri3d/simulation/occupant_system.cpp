@@ -29,7 +29,7 @@ void OccupantSystem::accelerations(double t, const VecX& z, const VecX& zd, VecX
     // memory that point started from.
     s.memory = s.memory_before;
   }
-  occupant_.evaluate(t, z, zd, s.memory, trial_next_, trial_, workspace_, debug_);
+  occupant_.evaluate(t, z, zd, s.memory, trial_next_, trial_, workspace_, debug_, establish);
   zdd = trial_.zdd;
   if (!establish) return;
   // Commit by swapping: memory_before takes the memory this point started from, memory the

@@ -1,0 +1,120 @@
+// A trial evaluation (one the integrator will not establish) finds the same accelerations as an
+// establishing one, bit for bit, and leaves the memory to commit and the records alone: the
+// sample run at its mid-crash state (t = 0.065 s, 28 pairs touching, the head at its neck stop).
+#include <gtest/gtest.h>
+
+#include "hsri3d/deck/deck.h"
+#include "hsri3d/integration/integrator.h"
+#include "hsri3d/simulation/occupant_system.h"
+
+namespace hsri3d {
+namespace {
+
+struct MidCrash {
+  Model model;
+  Vec12 z, zd;
+  ForceMemory memory;  // the memory committed by the last established point
+};
+
+MidCrash mid_crash() {
+  MidCrash c{read_deck_file(std::string(HSRI3D_SOURCE_DIR) + "/examples/a045.deck").decks.at(0),
+             {},
+             {},
+             {}};
+  const ThreeSegmentOccupant occupant(c.model);
+  State state = State::initial(occupant);
+  OccupantSystem dynamics(occupant, state.occupant);
+  Integrator integrator(
+      dynamics,
+      IntegratorSettings::from_controls(c.model.controls, c.model.effective_time_epsilon()),
+      state.integration);
+  integrator.start(0.0, occupant.initial_z(), occupant.initial_zd());
+  while (integrator.time() < 0.065 - c.model.effective_time_epsilon()) integrator.step();
+  c.z = integrator.z();
+  c.zd = integrator.zd();
+  c.memory = state.occupant.memory;
+  return c;
+}
+
+// Records nobody would write: a trial evaluation must leave them as they are.
+void fill_with_marks(ForceMemory& next, Evaluation& ev) {
+  for (InteractionMemory& m : next.interactions) m.law.permanent_set = -123.0;
+  for (LoadDeflectionMemory& b : next.belts) b.permanent_set = -123.0;
+  ev.contacts.interactions.assign(1, InteractionState{});
+  ev.contacts.interactions[0].force = -123.0;
+  ev.contacts.negative_set_warnings.assign(1, {-1, -1});
+  ev.belt_warnings.assign(1, -1);
+}
+
+TEST(TrialEvaluation, SameAccelerationsAsEstablishingWithoutItsMemoryOrRecords) {
+  const MidCrash c = mid_crash();
+  const ThreeSegmentOccupant occupant(c.model);
+  const double t = 0.065;
+
+  OccupantWorkspace ws;
+  ForceMemory next_established = occupant.initial_memory();
+  Evaluation established;
+  occupant.evaluate(t, c.z, c.zd, c.memory, next_established, established, ws, nullptr, true);
+  ASSERT_EQ(established.contacts.interactions.size(), 28u) << "pairs touching at 0.065 s";
+  ASSERT_GT(established.joints[0].stop_moment.norm(), 0.0) << "the head at its neck stop";
+
+  ForceMemory next_trial = occupant.initial_memory();
+  Evaluation trial;
+  fill_with_marks(next_trial, trial);
+  occupant.evaluate(t, c.z, c.zd, c.memory, next_trial, trial, ws, nullptr, false);
+
+  // The accelerations and every share of Q, bit for bit.
+  for (int k = 0; k < kDof; ++k) {
+    EXPECT_EQ(trial.zdd[k], established.zdd[k]) << "zdd " << k;
+    EXPECT_EQ(trial.QC[k], established.QC[k]) << "Q_C " << k;
+    EXPECT_EQ(trial.QB[k], established.QB[k]) << "Q_B " << k;
+    EXPECT_EQ(trial.QJ[k], established.QJ[k]) << "Q_J " << k;
+  }
+  for (int s = 0; s < kSegments; ++s)
+    for (int i = 0; i < 3; ++i)
+      EXPECT_EQ(trial.cg_acceleration[s][i], established.cg_acceleration[s][i]);
+
+  // The memory to commit and the records are left alone.
+  for (const InteractionMemory& m : next_trial.interactions) EXPECT_EQ(m.law.permanent_set, -123.0);
+  for (const LoadDeflectionMemory& b : next_trial.belts) EXPECT_EQ(b.permanent_set, -123.0);
+  ASSERT_EQ(trial.contacts.interactions.size(), 1u);
+  EXPECT_EQ(trial.contacts.interactions[0].force, -123.0);
+  EXPECT_EQ(trial.contacts.negative_set_warnings.size(), 1u);
+  EXPECT_EQ(trial.belt_warnings.size(), 1u);
+
+  // The establishing evaluation wrote a memory for every pair (none of the marks survive it).
+  ForceMemory next_again = occupant.initial_memory();
+  Evaluation again;
+  fill_with_marks(next_again, again);
+  occupant.evaluate(t, c.z, c.zd, c.memory, next_again, again, ws, nullptr, true);
+  for (std::size_t q = 0; q < next_again.interactions.size(); ++q)
+    EXPECT_EQ(next_again.interactions[q].law.permanent_set,
+              next_established.interactions[q].law.permanent_set)
+        << "pair " << q;
+  EXPECT_EQ(again.contacts.interactions.size(), 28u);
+  EXPECT_TRUE(again.belt_warnings.empty());
+}
+
+// With a debug sink every evaluation records, so that the printout of Table 17 is that of every
+// evaluation, trials included.
+class SilentSink final : public DebugSink {
+ public:
+  bool on(int, int) const override { return false; }
+  void line(int, int, const double*, int) override {}
+};
+
+TEST(TrialEvaluation, RecordsWhenThereIsADebugSink) {
+  const MidCrash c = mid_crash();
+  const ThreeSegmentOccupant occupant(c.model);
+  OccupantWorkspace ws;
+  SilentSink sink;
+  ForceMemory next = occupant.initial_memory();
+  Evaluation ev;
+  fill_with_marks(next, ev);
+  occupant.evaluate(0.065, c.z, c.zd, c.memory, next, ev, ws, &sink, false);
+  EXPECT_EQ(ev.contacts.interactions.size(), 28u);
+  for (const InteractionMemory& m : next.interactions) EXPECT_NE(m.law.permanent_set, -123.0);
+}
+
+}  // namespace
+}  // namespace hsri3d
