@@ -185,6 +185,51 @@ TEST(SummaryFile, ARunThatDiesKeepsWhatItHad) {
   EXPECT_NE(c.stop_reason.find("cut short"), std::string::npos);
 }
 
+// A number where an integer is due (a deck, contact or ellipsoid number) that is a float, or an
+// integer beyond int's range, makes the file corrupt, named with its line; it is never converted
+// unchecked (1e300 to int is undefined behaviour: the summary-file fuzzer's finding).
+TEST(ResultsFiles, AnIntegerFieldOutsideIntsRangeIsCorrupt) {
+  auto dir = scratch_dir("integer_fields");
+  const std::string summary =
+      slurp(std::string(HSRI3D_SOURCE_DIR) + "/tests/fixtures/results/a045_short.summary");
+  auto replaced = [](std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  auto expect_corrupt = [&](const std::string& name, const std::string& text,
+                            const std::string& where) {
+    testing::spit(dir / name, text);
+    try {
+      read_results((dir / name).string());
+      ADD_FAILURE() << name << " was read";
+    } catch (const ResultsError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(where), std::string::npos) << what;
+      EXPECT_NE(what.find("an integer"), std::string::npos) << what;
+    }
+  };
+  expect_corrupt("key.summary", replaced(summary, "\"c\":[[3,1,", "\"c\":[[1e300,1,"),
+                 "line 2 is corrupt");
+  expect_corrupt("big.summary", replaced(summary, "\"c\":[[3,1,", "\"c\":[[3,4294967297,"),
+                 "line 2 is corrupt");
+  expect_corrupt("deck.summary", replaced(summary, "\"number\":1}", "\"number\":-1e300}"),
+                 "not a readable hsri3d summary file");
+  // The same field of the JSON summary of a results pair.
+  const RunResult run = sample_run();
+  write_results((dir / "run").string(), run);
+  std::string json = slurp(dir / "run.json");
+  const auto deck = json.find("\"number\": 1");
+  ASSERT_NE(deck, std::string::npos);
+  testing::spit(dir / "run.json", json.replace(deck, 11, "\"number\": 1e300"));
+  try {
+    read_results((dir / "run.json").string());
+    ADD_FAILURE() << "run.json was read";
+  } catch (const ResultsError& e) {
+    EXPECT_NE(std::string(e.what()).find("an integer"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ResultsFiles, ValuesOfARunThatRanAwayRoundTrip) {
   // NaN and infinities (a run that ran away) are nan/inf in the CSV, strings in JSON lines.
   auto dir = scratch_dir("nonfinite");

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "hsri3d/output/json_writer.h"
@@ -159,6 +160,27 @@ void write_results(const std::string& path, const RunResult& run, const nlohmann
   write_results_json(stem + ".json", t, fingerprint);
 }
 
+int json_integer(const nlohmann::json& v) {
+  if (v.is_number_integer()) {
+    if (v.is_number_unsigned()) {
+      const auto u = v.get<std::uint64_t>();
+      if (u <= static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+        return static_cast<int>(u);
+    } else {
+      const auto i = v.get<std::int64_t>();
+      if (i >= std::numeric_limits<int>::min() && i <= std::numeric_limits<int>::max())
+        return static_cast<int>(i);
+    }
+  }
+  std::string shown = v.dump();  // what was there, cut short if long
+  if (shown.size() > 40) shown = shown.substr(0, 40) + "...";
+  throw nlohmann::json::type_error::create(
+      302,
+      fmt::format("an integer from {} to {} was expected, not {}", std::numeric_limits<int>::min(),
+                  std::numeric_limits<int>::max(), shown),
+      nullptr);
+}
+
 ResultsFile read_results_json(const std::string& path) {
   std::string text = read_text(path);
   nlohmann::json j;
@@ -202,7 +224,7 @@ ResultsFile read_results_json(const std::string& path) {
     t.title = j.at("title").get<std::string>();
     t.hsri3d_version = j.at("hsri3d_version").get<std::string>();
     t.deck_source = j.at("deck").at("source").get<std::string>();
-    t.deck_number = j.at("deck").at("number").get<int>();
+    t.deck_number = json_integer(j.at("deck").at("number"));
     t.controls = j.at("controls");
     if (j.contains("scenario")) t.scenario = j.at("scenario").at("yaml").get<std::string>();
     const auto& run = j.at("run");
@@ -217,9 +239,9 @@ ResultsFile read_results_json(const std::string& path) {
                             m.at("text").get<std::string>()});
     t.model_known = true;
     for (const auto& c : j.at("contacts"))
-      t.contacts.push_back({c.at("number").get<int>(), c.at("name").get<std::string>()});
+      t.contacts.push_back({json_integer(c.at("number")), c.at("name").get<std::string>()});
     for (const auto& e : j.at("ellipsoids"))
-      t.ellipsoids.push_back({e.at("number").get<int>(), e.at("name").get<std::string>(),
+      t.ellipsoids.push_back({json_integer(e.at("number")), e.at("name").get<std::string>(),
                               e.at("segment").get<std::string>()});
     t.injury = j.at("injury");
     if (j.contains("correlation")) t.correlation = j.at("correlation");

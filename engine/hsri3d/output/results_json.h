@@ -49,6 +49,12 @@ ChannelPeaks channel_peaks(const ResultsFile& table, size_t column);
 // Reads the JSON summary and the CSV it names (which must carry the same fingerprint).
 ResultsFile read_results_json(const std::string& path);
 
+// An integer field of a results or summary file (a deck, contact or ellipsoid number): a JSON
+// integer within int's range. nlohmann's get<int>() converts a float such as 1e300 unchecked
+// (undefined behaviour); this throws nlohmann's type_error instead, which the readers report as
+// a corrupt file.
+int json_integer(const nlohmann::json& v);
+
 // Reads any results file: CSV, JSON or summary file, told apart by their contents. A path that
 // does not exist is tried with ".json", ".csv" and ".summary" added. Throws ResultsError with a
 // message that names the file and what is wrong (missing, empty, foreign, corrupt, wrong format

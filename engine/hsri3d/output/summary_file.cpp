@@ -10,6 +10,8 @@
 #include <set>
 #include <sstream>
 
+#include "hsri3d/output/results_json.h"
+
 namespace hsri3d {
 namespace {
 
@@ -200,13 +202,13 @@ ResultsFile read_summary_file(const std::string& path) {
     t.hsri3d_version = h.at("hsri3d_version").get<std::string>();
     t.title = h.at("title").get<std::string>();
     t.deck_source = h.at("deck").at("source").get<std::string>();
-    t.deck_number = h.at("deck").at("number").get<int>();
+    t.deck_number = json_integer(h.at("deck").at("number"));
     t.controls = h.at("controls");
     t.model_known = true;
     for (const auto& c : h.at("contacts"))
-      t.contacts.push_back({c.at("number").get<int>(), c.at("name").get<std::string>()});
+      t.contacts.push_back({json_integer(c.at("number")), c.at("name").get<std::string>()});
     for (const auto& e : h.at("ellipsoids"))
-      t.ellipsoids.push_back({e.at("number").get<int>(), e.at("name").get<std::string>(),
+      t.ellipsoids.push_back({json_integer(e.at("number")), e.at("name").get<std::string>(),
                               e.at("segment").get<std::string>()});
     for (const auto& c : h.at("columns")) {
       std::string col = c.get<std::string>();
@@ -275,7 +277,7 @@ ResultsFile read_summary_file(const std::string& path) {
       for (const auto& c : r.at("c")) {
         if (!c.is_array() || c.size() != 7)
           throw fail(fmt::format("line {}: a contact entry needs 7 numbers", n + 1));
-        std::pair<int, int> key{c[0].get<int>(), c[1].get<int>()};
+        std::pair<int, int> key{json_integer(c[0]), json_integer(c[1])};
         if (key.first < 1 || key.first > kMaxContacts || key.second < 1 ||
             key.second > kMaxEllipsoids)
           throw fail(fmt::format("line {}: contact {} ellipsoid {} is outside the report's limits",
