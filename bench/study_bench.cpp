@@ -4,8 +4,15 @@
 // histories), into a fresh SQLite database, on 1 and 2 threads. Counters: runs_per_s (wall
 // clock) and runs_per_s_per_core (divided by the threads); the speed-up on 2 cores is their
 // runs_per_s ratio. Each iteration is a whole study: plan, model checks, runs, database writes.
+// Where a speed-up below linear goes: cores_busy (the process's CPU time, every thread's, over
+// the wall time: below the threads, cores stood idle, in what the threads do not divide) and
+// cpu_ms_per_run (above one thread's, the same work cost more, from the threads competing for
+// the machine's caches and memory or from the writing thread); BM_StudyExecuteRun on 1 and 2
+// threads gives the machine's own speed-up for two independent runs, without the study.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -19,6 +26,14 @@ namespace fs = std::filesystem;
 using namespace hsri3d::study;
 
 constexpr int kRuns = 96;
+
+// CPU time of the whole process (every thread, user and system), seconds.
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  auto seconds = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  return seconds(u.ru_utime) + seconds(u.ru_stime);
+}
 
 const PreparedStudy& prepared() {
   static const PreparedStudy p = [] {
@@ -46,17 +61,24 @@ void BM_StudyOfTheSampleDeck(benchmark::State& state) {
   RunnerOptions options;
   options.jobs = jobs;
   std::int64_t runs = 0;
+  double cpu = 0.0, wall = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     for (const char* ext : {"", "-wal", "-shm"}) fs::remove(db.string() + ext);
     state.ResumeTiming();
+    const double cpu0 = process_cpu_seconds();
+    const auto wall0 = std::chrono::steady_clock::now();
     const StudySummary s = run_study(p, db.string(), options);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    cpu += process_cpu_seconds() - cpu0;
     runs += s.done + s.stopped + s.failed;
   }
   state.counters["runs_per_s"] =
       benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kIsRate);
   state.counters["runs_per_s_per_core"] =
       benchmark::Counter(static_cast<double>(runs) / jobs, benchmark::Counter::kIsRate);
+  state.counters["cores_busy"] = wall > 0.0 ? cpu / wall : 0.0;
+  state.counters["cpu_ms_per_run"] = runs > 0 ? 1e3 * cpu / static_cast<double>(runs) : 0.0;
 }
 BENCHMARK(BM_StudyOfTheSampleDeck)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -87,15 +109,19 @@ void BM_StudyRunModelFromText(benchmark::State& state) {
 }
 BENCHMARK(BM_StudyRunModelFromText)->Unit(benchmark::kMillisecond);
 
-// One run as the study makes it: Model, simulation with its steps, injury, responses.
+// One run as the study makes it: Model, simulation with its steps, injury, responses. On 1 and
+// 2 threads at once, each with its own workspace and nothing shared (no queue, no database):
+// the ratio of their runs_per_s is the speed-up the machine itself gives two independent runs.
 void BM_StudyExecuteRun(benchmark::State& state) {
   const PreparedStudy& p = prepared();
   StudyBase::Workspace workspace = p.base->workspace();
-  std::size_t i = 0;
+  std::size_t i = static_cast<std::size_t>(state.thread_index());
   for (auto _ : state)
     benchmark::DoNotOptimize(execute_run(p, p.runs[i++ % p.runs.size()], workspace));
+  state.counters["runs_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_StudyExecuteRun)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StudyExecuteRun)->Threads(1)->Threads(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hsri3d::bench
