@@ -23,9 +23,10 @@ struct ForceContext {
   bool literal_negative_force_rule = false;
   DebugSink* debug = nullptr;  // may be null
   // Whether this evaluation may be established: then each element writes the memory to commit
-  // and its records (interactions, belt and joint states, warnings). A trial evaluation (the
-  // predictor's and the corrections' before the last) needs the forces alone; its memory and
-  // records would be thrown away, so they are not written.
+  // and the records kept in lists (the contact interactions, the negative-set warnings). A trial
+  // evaluation (the predictor's, the corrections' before the last) needs the forces alone; its
+  // memory and those records would be thrown away, so they are not written. (The belt and joint
+  // states, fixed arrays filled in place, are written either way.)
   bool record = true;
 };
 
