@@ -81,13 +81,9 @@ class BodyKinematics {
     Vec3 position, velocity;
   };
   Motion motion(Segment s, const Vec3& r_b) const {
-    const Vec3 r = to_inertial(s, r_b);
-    return {cg_[static_cast<int>(s)].position + r, velocity(s, r)};
-  }
-  // The velocity alone of the point at r = A_s^T r_b (inertial) from the segment's c.g.
-  Vec3 velocity(Segment s, const Vec3& r) const {
     const int i = static_cast<int>(s);
-    return cg_[i].velocity + frames_[i].omega.cross(r);
+    const Vec3 r = frames_[i].euler.A.transpose() * r_b;
+    return {cg_[i].position + r, cg_[i].velocity + frames_[i].omega.cross(r)};
   }
   // Adds J^T F to Q, J the Jacobian of the point r_b of segment s: the generalized force of an
   // inertial force F applied there (2.4.9), without forming J.
