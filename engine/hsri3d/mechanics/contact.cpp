@@ -99,6 +99,50 @@ void add_contact_forces(const Model& m, const ForceContext& ctx, const Interacti
   add_contact_forces(m, pairs, placed, ctx, sized, next, Q, out);
 }
 
+namespace {
+
+// Debug switches 5 and 15 (Table 17): each contact surface's corners and normal, its plane
+// coefficients, and its corner rates relative to the vehicle, as placed at this evaluation.
+void print_surfaces(const Model& m, const SurfacePlacements& placed, DebugSink& dbg) {
+  for (int k = 0; k < kMaxContacts; ++k) {
+    if (!m.contacts[k].present) continue;
+    if (dbg.on(5, 1)) {
+      const auto& p = placed[k];
+      dbg.line(5, k + 1,
+               {p.corners[0].x(), p.corners[0].y(), p.corners[0].z(), p.corners[1].x(),
+                p.corners[1].y(), p.corners[1].z(), p.corners[2].x(), p.corners[2].y(),
+                p.corners[2].z(), p.normal.x(), p.normal.y(), p.normal.z()});
+    }
+    if (dbg.on(5, 2)) {
+      // plane coefficients: unit normal and constant, A x + B y + C z + D = 0 (inertial)
+      const auto& p = placed[k];
+      dbg.line(5, k + 1, {p.normal.x(), p.normal.y(), p.normal.z(), -p.normal.dot(p.corners[0])});
+    }
+    if (dbg.on(15, 3)) {
+      const auto& r = placed[k].corner_rates_v;  // corner rates relative to the vehicle
+      dbg.line(15, k + 1,
+               {r[0].x(), r[0].y(), r[0].z(), r[1].x(), r[1].y(), r[1].z(), r[2].x(), r[2].y(),
+                r[2].z()});
+    }
+  }
+}
+
+// Debug switch 6: an ellipsoid's centre (inertial), its quadratic form, its centre and squared
+// semiaxes in segment components.
+void print_ellipsoid(int e, const Ellipsoid& el, const Mat3& A, const Vec3& center, const Vec3& D2,
+                     DebugSink& dbg) {
+  if (dbg.on(6, 1)) dbg.line(6, e + 1, {center.x(), center.y(), center.z()});
+  if (dbg.on(6, 2)) {
+    // mu_1..mu_6 of (2.5.6): the ellipsoid's quadratic form A^T D^2 A / 2 (inertial)
+    const Mat3 mu = 0.5 * A.transpose() * D2.asDiagonal() * A;
+    dbg.line(6, e + 1, {mu(0, 1), mu(0, 0), mu(0, 2), mu(1, 1), mu(1, 2), mu(2, 2)});
+  }
+  if (dbg.on(6, 3))
+    dbg.line(6, e + 1, {el.center_b.x(), el.center_b.y(), el.center_b.z(), D2.x(), D2.y(), D2.z()});
+}
+
+}  // namespace
+
 void add_contact_forces(const Model& m, const ContactPairs& pairs, const SurfacePlacements& placed,
                         const ForceContext& ctx, const InteractionMemories& last,
                         InteractionMemories& next, Vec12& Q, ContactOutcome& out) {
@@ -112,27 +156,7 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
   DebugSink* dbg = ctx.debug;
   Vec12 QS = Vec12::Zero();
 
-  for (int k = 0; dbg && k < kMaxContacts; ++k) {
-    if (!m.contacts[k].present) continue;
-    if (dbg->on(5, 1)) {
-      const auto& p = placed[k];
-      dbg->line(5, k + 1,
-                {p.corners[0].x(), p.corners[0].y(), p.corners[0].z(), p.corners[1].x(),
-                 p.corners[1].y(), p.corners[1].z(), p.corners[2].x(), p.corners[2].y(),
-                 p.corners[2].z(), p.normal.x(), p.normal.y(), p.normal.z()});
-    }
-    if (dbg->on(5, 2)) {
-      // plane coefficients: unit normal and constant, A x + B y + C z + D = 0 (inertial)
-      const auto& p = placed[k];
-      dbg->line(5, k + 1, {p.normal.x(), p.normal.y(), p.normal.z(), -p.normal.dot(p.corners[0])});
-    }
-    if (dbg->on(15, 3)) {
-      const auto& r = placed[k].corner_rates_v;  // corner rates relative to the vehicle
-      dbg->line(15, k + 1,
-                {r[0].x(), r[0].y(), r[0].z(), r[1].x(), r[1].y(), r[1].z(), r[2].x(), r[2].y(),
-                 r[2].z()});
-    }
-  }
+  if (dbg) print_surfaces(m, placed, *dbg);
 
   for (int e = 0; e < kMaxEllipsoids; ++e) {
     const Ellipsoid& el = m.ellipsoids[e];
@@ -140,18 +164,10 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
     const Mat3& A = ctx.body.frame(el.segment).euler.A;
     // The centre's position alone (its Jacobian is not needed).
     const Vec3 center = ctx.body.position(el.segment, el.center_b);
-    if (dbg && dbg->on(6, 1)) dbg->line(6, e + 1, {center.x(), center.y(), center.z()});
     const double largest_semiaxis = el.semiaxes.maxCoeff();
     const bool bounded = el.semiaxes.minCoeff() > 0.0;
     const Vec3 D2 = el.semiaxes.cwiseProduct(el.semiaxes);
-    if (dbg && dbg->on(6, 2)) {
-      // mu_1..mu_6 of (2.5.6): the ellipsoid's quadratic form A^T D^2 A / 2 (inertial)
-      const Mat3 mu = 0.5 * A.transpose() * D2.asDiagonal() * A;
-      dbg->line(6, e + 1, {mu(0, 1), mu(0, 0), mu(0, 2), mu(1, 1), mu(1, 2), mu(2, 2)});
-    }
-    if (dbg && dbg->on(6, 3))
-      dbg->line(6, e + 1,
-                {el.center_b.x(), el.center_b.y(), el.center_b.z(), D2.x(), D2.y(), D2.z()});
+    if (dbg) print_ellipsoid(e, el, A, center, D2, *dbg);
 
     // The pairs of this ellipsoid (W-card inhibited pairs are not among them).
     for (int q = pairs.first[e]; q < pairs.first[e + 1]; ++q) {
