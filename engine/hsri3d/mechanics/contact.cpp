@@ -1,6 +1,7 @@
 // Contacts of report 2.5: each ellipsoid against each parallelogram contact surface.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "hsri3d/mechanics/force_elements.h"
 
@@ -141,6 +142,167 @@ void print_ellipsoid(int e, const Ellipsoid& el, const Mat3& A, const Vec3& cent
     dbg.line(6, e + 1, {el.center_b.x(), el.center_b.y(), el.center_b.z(), D2.x(), D2.y(), D2.z()});
 }
 
+// One ellipsoid as placed at this evaluation: what each of its pairs needs.
+struct PlacedEllipsoid {
+  int index;  // ellipsoid number - 1
+  const Ellipsoid& ellipsoid;
+  const Mat3& A;            // its segment's rotation
+  Vec3 center;              // inertial (its Jacobian is not needed)
+  Vec3 D2;                  // squared semiaxes, segment components
+  double largest_semiaxis;  // the cheap bound below
+  bool bounded;             // every semiaxis > 0
+};
+
+// Surface coordinates (X, Y) of a point's projection on a surface, oblique axes along the
+// edges (Point 1 -> 2, Point 1 -> 3; the unit square is the parallelogram).
+std::pair<double, double> surface_coordinates(const SurfacePlacement& s, const Vec3& point) {
+  const Vec3 d = point - s.corners[0];
+  const double b1 = s.edge1.dot(d), b2 = s.edge2.dot(d);
+  return {(s.g22 * b1 - s.g12 * b2) * s.inverse_det, (s.g11 * b2 - s.g12 * b1) * s.inverse_det};
+}
+
+// The surface's velocity (inertial) at its point `point` of surface coordinates (X, Y): the
+// vehicle's motion there plus the corners' motion relative to the vehicle, interpolated at the
+// same coordinates. `relative` receives that corner part (vehicle components), zero for a
+// surface whose corners stay put relative to the vehicle (it moves with the vehicle alone).
+Vec3 surface_velocity(const VehicleState& v, const SurfacePlacement& s, const Vec3& point, double X,
+                      double Y, Vec3& relative) {
+  Vec3 velocity = v.point_velocity(point);
+  relative.setZero();
+  if (s.corners_move) {
+    const auto& rv = s.corner_rates_v;
+    relative = rv[0] + X * (rv[1] - rv[0]) + Y * (rv[2] - rv[0]);
+    velocity += v.frame.A.transpose() * relative;
+  }
+  return velocity;
+}
+
+// Debug switch 5 level 3: the parts of a touching pair's deflection rate.
+void print_deflection_rate(int id, const ForceContext& ctx, const Vec3& normal,
+                           const BodyKinematics::Motion& p, const Vec3& rel_v) {
+  // DDC: vehicle contribution to the rate; DMC: the point's velocity; DDS: surface motion
+  const double ddc = normal.dot(ctx.vehicle.point_velocity(p.position));
+  const double dds = normal.dot(ctx.vehicle.frame.A.transpose() * rel_v);
+  ctx.debug->line(5, id, {ddc, p.velocity.x(), p.velocity.y(), p.velocity.z(), dds});
+}
+
+// Debug switch 7 level 3: XZ YZ ZZ ETA, the point of maximum impingement and the deflection;
+// DD, the lever arms; QS, the generalized force built up so far.
+void print_lever_arms(int id, Segment segment, const ForceContext& ctx, const Vec3& normal,
+                      const Vec3& r0_b, const Vec3& point, double delta, const Vec12& QS) {
+  ctx.debug->line(7, id, {point.x(), point.y(), point.z(), delta});
+  Vec12 dd = Vec12::Zero();
+  ctx.body.add_generalized_force(segment, r0_b, -normal, dd);
+  ctx.debug->line(7, id, dd.data(), kDof);
+  ctx.debug->line(7, id, QS.data(), kDof);
+}
+
+// One ellipsoid-surface pair (2.5.3)-(2.5.23): adds its force to QS. With `record`
+// (ctx.record), writes the memory this pair leaves to the next point (`next`) and its
+// interaction (`out`). `record` and `dbg` (ctx.debug) come as values read once per evaluation:
+// read from ctx, they would be read again for every pair, since the writes to `next` and `out`
+// may alias ctx for all the compiler knows (0.3 M more instructions in the sample run).
+void add_pair_force(const Model& m, const ForceContext& ctx, bool record, DebugSink* dbg,
+                    const PlacedEllipsoid& pe, int k, const SurfacePlacement& s,
+                    const InteractionMemory& mem, InteractionMemory& next, Vec12& QS,
+                    ContactOutcome& out) {
+  const int e = pe.index;
+  const Ellipsoid& el = pe.ellipsoid;
+  const ContactSurface& c = m.contacts[k];
+  // What this pair leaves to the next point if this one is established: untouched memory
+  // unless it touches (written only when the evaluation records).
+  auto not_touching = [&] {
+    if (!record) return;
+    next = mem;
+    next.touching = false;
+    next.from_behind = false;
+  };
+  // A trial needs the forces alone. A pair that came from behind and touched at the last
+  // established point has none whether it still touches or not (no force until it is wholly
+  // in front again), so it needs nothing more.
+  if (!record && mem.touching && mem.from_behind) return;
+  // A centre farther in front of the plane than the largest semiaxis cannot touch it: the
+  // same outcome as delta <= 0 below, without the support point.
+  const double center_distance = s.normal.dot(pe.center - s.corners[0]);
+  if (pe.bounded && center_distance > pe.largest_semiaxis * (1.0 + 1e-12)) {
+    not_touching();
+    return;
+  }
+
+  // Deepest point of the ellipsoid behind the plane (2.5.3)-(2.5.5): the support point in
+  // the direction -n. In segment components nb = A n; the extent of the ellipsoid along
+  // -n is h = |D nb| and the support point is c - A^T D^2 nb / h.
+  const Vec3 nb = pe.A * s.normal;
+  const double h = std::sqrt(nb.dot(pe.D2.cwiseProduct(nb)));
+  if (h <= 0.0) {
+    if (record) next = mem;
+    return;
+  }
+  const double delta = h - center_distance;
+  if (delta <= 0.0) {
+    not_touching();
+    return;
+  }
+  // The penetration-limit test on first contact: a first deflection deeper than the limit
+  // means the ellipsoid came from behind; no force until it is wholly in front again.
+  const bool from_behind = mem.touching ? mem.from_behind : (delta > c.penetration_limit);
+  // A trial needs the force alone, and a pair that came from behind has none.
+  if (!record && from_behind) return;
+
+  // Position and velocity of the material point; its Jacobian only where a force acts.
+  const Vec3 r0_b = el.center_b - pe.D2.cwiseProduct(nb) * (1.0 / h);
+  const BodyKinematics::Motion p = ctx.body.motion(el.segment, r0_b);
+
+  const auto [X, Y] = surface_coordinates(s, p.position);
+  // Even where the edge effectiveness is 0 the force is found: 0 times a force that is
+  // not finite must stop the run (STATE NOT FINITE) in a trial as in an established point.
+  const double effectiveness = edge_effectiveness(X, Y, c.edge_constant);
+
+  // Deflection rate (2.5.23): the body point's velocity against the surface's at that point.
+  Vec3 rel_v;
+  const double delta_dot =
+      -s.normal.dot(p.velocity - surface_velocity(ctx.vehicle, s, p.position, X, Y, rel_v));
+  if (dbg && dbg->on(5, 3)) print_deflection_rate(100 * (e + 1) + k + 1, ctx, s.normal, p, rel_v);
+
+  double force = 0.0;
+  LoadDeflectionMemory law_next = mem.law;
+  if (!from_behind) {
+    const LoadDeflectionResult r =
+        load_deflection(c.law, mem.law, delta, delta_dot, ctx.literal_negative_force_rule);
+    law_next = r.next;
+    if (record && r.negative_permanent_deformation)
+      out.negative_set_warnings.emplace_back(e + 1, k + 1);
+    // The effectiveness factor multiplies the whole force, spring and damping.
+    force = effectiveness * r.force;
+    // Lever arms (2.5.10)-(2.5.22): d delta / dz = -n . d x0 / dz at the material point.
+    if (force != 0.0) ctx.body.add_generalized_force(el.segment, r0_b, force * s.normal, QS);
+    if (dbg && dbg->on(7, 3))
+      print_lever_arms(100 * (e + 1) + k + 1, el.segment, ctx, s.normal, r0_b, p.position, delta,
+                       QS);
+    if (dbg && dbg->on(10, 1))
+      dbg->line(10, 100 * (e + 1) + k + 1,
+                {delta, delta_dot, r.force, r.next.permanent_set, r.next.unloading_zero});
+  }
+  if (!record) return;
+  next = InteractionMemory{law_next, true, from_behind};
+  out.ellipsoid_force[e] += force;
+
+  // The printed impact coordinates are the surface coordinates times the side lengths (inches).
+  out.interactions.push_back({.ellipsoid = e + 1,
+                              .contact = k + 1,
+                              .force = force,
+                              .deflection = delta,
+                              .rate = delta_dot,
+                              .impact_x = X * s.side1,
+                              .impact_y = Y * s.side2,
+                              .effectiveness = effectiveness,
+                              .producing_force = force > 0.0,
+                              .point = p.position,
+                              .normal = s.normal});
+  if (dbg && dbg->on(7, 1))
+    dbg->line(7, 100 * (e + 1) + k + 1, {delta, delta_dot, force, X, Y, effectiveness});
+}
+
 }  // namespace
 
 void add_contact_forces(const Model& m, const ContactPairs& pairs, const SurfacePlacements& placed,
@@ -158,141 +320,25 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
 
   if (dbg) print_surfaces(m, placed, *dbg);
 
+  // `next` is written only when the evaluation records; a trial passes a stand-in.
+  InteractionMemory unrecorded;
   for (int e = 0; e < kMaxEllipsoids; ++e) {
     const Ellipsoid& el = m.ellipsoids[e];
     if (!el.present) continue;
-    const Mat3& A = ctx.body.frame(el.segment).euler.A;
-    // The centre's position alone (its Jacobian is not needed).
-    const Vec3 center = ctx.body.position(el.segment, el.center_b);
-    const double largest_semiaxis = el.semiaxes.maxCoeff();
-    const bool bounded = el.semiaxes.minCoeff() > 0.0;
-    const Vec3 D2 = el.semiaxes.cwiseProduct(el.semiaxes);
-    if (dbg) print_ellipsoid(e, el, A, center, D2, *dbg);
+    const PlacedEllipsoid pe{e,
+                             el,
+                             ctx.body.frame(el.segment).euler.A,
+                             ctx.body.position(el.segment, el.center_b),
+                             el.semiaxes.cwiseProduct(el.semiaxes),
+                             el.semiaxes.maxCoeff(),
+                             el.semiaxes.minCoeff() > 0.0};
+    if (dbg) print_ellipsoid(e, el, pe.A, pe.center, pe.D2, *dbg);
 
     // The pairs of this ellipsoid (W-card inhibited pairs are not among them).
     for (int q = pairs.first[e]; q < pairs.first[e + 1]; ++q) {
       const int k = pairs.pairs[q].contact;
-      const ContactSurface& c = m.contacts[k];
-      const SurfacePlacement& s = placed[k];
-      const InteractionMemory& mem = last[q];
-      // What this pair leaves to the next point if this one is established: untouched memory
-      // unless it touches (written only when the evaluation records).
-      auto not_touching = [&] {
-        if (!record) return;
-        InteractionMemory& nm = next[q];
-        nm = mem;
-        nm.touching = false;
-        nm.from_behind = false;
-      };
-      // A trial needs the forces alone. A pair that came from behind and touched at the last
-      // established point has none whether it still touches or not (no force until it is wholly
-      // in front again), so it needs nothing more.
-      if (!record && mem.touching && mem.from_behind) continue;
-      // A centre farther in front of the plane than the largest semiaxis cannot touch it: the
-      // same outcome as delta <= 0 below, without the support point.
-      const double center_distance = s.normal.dot(center - s.corners[0]);
-      if (bounded && center_distance > largest_semiaxis * (1.0 + 1e-12)) {
-        not_touching();
-        continue;
-      }
-
-      // Deepest point of the ellipsoid behind the plane (2.5.3)-(2.5.5): the support point in
-      // the direction -n. In segment components nb = A n; the extent of the ellipsoid along
-      // -n is h = |D nb| and the support point is c - A^T D^2 nb / h.
-      const Vec3 nb = A * s.normal;
-      const double h = std::sqrt(nb.dot(D2.cwiseProduct(nb)));
-      if (h <= 0.0) {
-        if (record) next[q] = mem;
-        continue;
-      }
-      const double delta = h - center_distance;
-      if (delta <= 0.0) {
-        not_touching();
-        continue;
-      }
-      // The penetration-limit test on first contact: a first deflection deeper than the limit
-      // means the ellipsoid came from behind; no force until it is wholly in front again.
-      const bool from_behind = mem.touching ? mem.from_behind : (delta > c.penetration_limit);
-      // A trial needs the force alone, and a pair that came from behind has none.
-      if (!record && from_behind) continue;
-
-      // Position and velocity of the material point; its Jacobian only where a force acts.
-      const Vec3 r0_b = el.center_b - D2.cwiseProduct(nb) * (1.0 / h);
-      const BodyKinematics::Motion p = ctx.body.motion(el.segment, r0_b);
-
-      // Surface coordinates (X, Y) of the point's projection, oblique axes along the edges.
-      const Vec3 d = p.position - s.corners[0];
-      const double b1 = s.edge1.dot(d), b2 = s.edge2.dot(d);
-      const double X = (s.g22 * b1 - s.g12 * b2) * s.inverse_det;
-      const double Y = (s.g11 * b2 - s.g12 * b1) * s.inverse_det;
-      // Even where the edge effectiveness is 0 the force is found: 0 times a force that is
-      // not finite must stop the run (STATE NOT FINITE) in a trial as in an established point.
-      const double effectiveness = edge_effectiveness(X, Y, c.edge_constant);
-
-      // Deflection rate (2.5.23): the body point's velocity against the surface's at that
-      // point (vehicle motion plus corner motion at the same surface coordinates; a surface
-      // whose corners stay put relative to the vehicle moves with it alone).
-      const auto& rv = s.corner_rates_v;
-      Vec3 surface_velocity = ctx.vehicle.point_velocity(p.position);
-      Vec3 rel_v = Vec3::Zero();
-      if (s.corners_move) {
-        rel_v = rv[0] + X * (rv[1] - rv[0]) + Y * (rv[2] - rv[0]);
-        surface_velocity += ctx.vehicle.frame.A.transpose() * rel_v;
-      }
-      const double delta_dot = -s.normal.dot(p.velocity - surface_velocity);
-      if (dbg && dbg->on(5, 3)) {
-        // DDC: vehicle contribution to the rate; DMC: the point's velocity; DDS: surface motion
-        const double ddc = s.normal.dot(ctx.vehicle.point_velocity(p.position));
-        const double dds = s.normal.dot(ctx.vehicle.frame.A.transpose() * rel_v);
-        dbg->line(5, 100 * (e + 1) + k + 1,
-                  {ddc, p.velocity.x(), p.velocity.y(), p.velocity.z(), dds});
-      }
-
-      double force = 0.0;
-      LoadDeflectionMemory law_next = mem.law;
-      if (!from_behind) {
-        const LoadDeflectionResult r =
-            load_deflection(c.law, mem.law, delta, delta_dot, ctx.literal_negative_force_rule);
-        law_next = r.next;
-        if (record && r.negative_permanent_deformation)
-          out.negative_set_warnings.emplace_back(e + 1, k + 1);
-        // The effectiveness factor multiplies the whole force, spring and damping.
-        force = effectiveness * r.force;
-        // Lever arms (2.5.10)-(2.5.22): d delta / dz = -n . d x0 / dz at the material point.
-        if (force != 0.0) ctx.body.add_generalized_force(el.segment, r0_b, force * s.normal, QS);
-        if (dbg && dbg->on(7, 3)) {
-          // XZ YZ ZZ ETA: the point of maximum impingement and the deflection; DD: lever arms;
-          // QS: the generalized force built up so far
-          dbg->line(7, 100 * (e + 1) + k + 1,
-                    {p.position.x(), p.position.y(), p.position.z(), delta});
-          Vec12 dd = Vec12::Zero();
-          ctx.body.add_generalized_force(el.segment, r0_b, -s.normal, dd);
-          dbg->line(7, 100 * (e + 1) + k + 1, dd.data(), kDof);
-          dbg->line(7, 100 * (e + 1) + k + 1, QS.data(), kDof);
-        }
-        if (dbg && dbg->on(10, 1))
-          dbg->line(10, 100 * (e + 1) + k + 1,
-                    {delta, delta_dot, r.force, r.next.permanent_set, r.next.unloading_zero});
-      }
-      if (!record) continue;
-      next[q] = InteractionMemory{law_next, true, from_behind};
-      out.ellipsoid_force[e] += force;
-
-      InteractionState& is = out.interactions.emplace_back();
-      is.ellipsoid = e + 1;
-      is.contact = k + 1;
-      is.force = force;
-      is.deflection = delta;
-      is.rate = delta_dot;
-      // Printed impact coordinates: surface coordinates times the side lengths (inches).
-      is.impact_x = X * s.side1;
-      is.impact_y = Y * s.side2;
-      is.effectiveness = effectiveness;
-      is.producing_force = force > 0.0;
-      is.point = p.position;
-      is.normal = s.normal;
-      if (dbg && dbg->on(7, 1))
-        dbg->line(7, 100 * (e + 1) + k + 1, {delta, delta_dot, force, X, Y, effectiveness});
+      InteractionMemory& pair_next = record ? next[q] : unrecorded;
+      add_pair_force(m, ctx, record, dbg, pe, k, placed[k], last[q], pair_next, QS, out);
     }
   }
   Q += QS;
