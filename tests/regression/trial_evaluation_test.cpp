@@ -1,5 +1,6 @@
 // A trial evaluation (one the integrator will not establish) finds the same accelerations as an
-// establishing one, bit for bit, and leaves the memory to commit and the records alone: the
+// establishing one, bit for bit, and leaves the memory to commit and the records alone; an
+// established one off the print times writes what a printed one does but the interactions: the
 // sample run at its mid-crash state (t = 0.065 s, 28 pairs touching, the head at its neck stop).
 #include <gtest/gtest.h>
 
@@ -54,14 +55,16 @@ TEST(TrialEvaluation, SameAccelerationsAsEstablishingWithoutItsMemoryOrRecords) 
   OccupantWorkspace ws;
   ForceMemory next_established = occupant.initial_memory();
   Evaluation established;
-  occupant.evaluate(t, c.z, c.zd, c.memory, next_established, established, ws, nullptr, true);
+  occupant.evaluate(t, c.z, c.zd, c.memory, next_established, established, ws, nullptr,
+                    EvaluationPurpose::Printed);
   ASSERT_EQ(established.contacts.interactions.size(), 28u) << "pairs touching at 0.065 s";
   ASSERT_GT(established.joints[0].stop_moment.norm(), 0.0) << "the head at its neck stop";
 
   ForceMemory next_trial = occupant.initial_memory();
   Evaluation trial;
   fill_with_marks(next_trial, trial);
-  occupant.evaluate(t, c.z, c.zd, c.memory, next_trial, trial, ws, nullptr, false);
+  occupant.evaluate(t, c.z, c.zd, c.memory, next_trial, trial, ws, nullptr,
+                    EvaluationPurpose::Trial);
 
   // The accelerations and every share of Q, bit for bit.
   for (int k = 0; k < kDof; ++k) {
@@ -86,13 +89,66 @@ TEST(TrialEvaluation, SameAccelerationsAsEstablishingWithoutItsMemoryOrRecords) 
   ForceMemory next_again = occupant.initial_memory();
   Evaluation again;
   fill_with_marks(next_again, again);
-  occupant.evaluate(t, c.z, c.zd, c.memory, next_again, again, ws, nullptr, true);
+  occupant.evaluate(t, c.z, c.zd, c.memory, next_again, again, ws, nullptr,
+                    EvaluationPurpose::Printed);
   for (std::size_t q = 0; q < next_again.interactions.size(); ++q)
     EXPECT_EQ(next_again.interactions[q].law.permanent_set,
               next_established.interactions[q].law.permanent_set)
         << "pair " << q;
   EXPECT_EQ(again.contacts.interactions.size(), 28u);
   EXPECT_TRUE(again.belt_warnings.empty());
+}
+
+// Off a print time an established evaluation skips the from-behind pairs once they are known to
+// touch and lists no interactions; everything else it writes is the printed evaluation's, bit
+// for bit: the accelerations, every pair's memory to commit, each ellipsoid's force, the belts,
+// the warnings.
+TEST(TrialEvaluation, EstablishedOffAPrintTimeWritesAllButTheInteractions) {
+  const MidCrash c = mid_crash();
+  const ThreeSegmentOccupant occupant(c.model);
+  const double t = 0.065;
+  OccupantWorkspace ws;
+  ForceMemory next_printed = occupant.initial_memory();
+  Evaluation printed;
+  occupant.evaluate(t, c.z, c.zd, c.memory, next_printed, printed, ws, nullptr,
+                    EvaluationPurpose::Printed);
+  ASSERT_EQ(printed.contacts.interactions.size(), 28u);
+  int from_behind = 0;
+  for (const InteractionState& i : printed.contacts.interactions) from_behind += i.force == 0.0;
+  int touching_from_behind = 0;
+  for (const InteractionMemory& m : next_printed.interactions)
+    touching_from_behind += m.touching && m.from_behind;
+  ASSERT_GE(touching_from_behind, 1) << "the skip must be exercised: a pair touching from behind";
+  ASSERT_GE(from_behind, touching_from_behind);
+
+  ForceMemory next = occupant.initial_memory();
+  Evaluation ev;
+  fill_with_marks(next, ev);
+  occupant.evaluate(t, c.z, c.zd, c.memory, next, ev, ws, nullptr, EvaluationPurpose::Established);
+  for (int k = 0; k < kDof; ++k) {
+    EXPECT_EQ(ev.zdd[k], printed.zdd[k]) << "zdd " << k;
+    EXPECT_EQ(ev.QC[k], printed.QC[k]) << "Q_C " << k;
+  }
+  ASSERT_EQ(next.interactions.size(), next_printed.interactions.size());
+  for (std::size_t q = 0; q < next.interactions.size(); ++q) {
+    const InteractionMemory &a = next.interactions[q], &b = next_printed.interactions[q];
+    EXPECT_EQ(a.touching, b.touching) << "pair " << q;
+    EXPECT_EQ(a.from_behind, b.from_behind) << "pair " << q;
+    EXPECT_EQ(a.law.phase, b.law.phase) << "pair " << q;
+    EXPECT_EQ(a.law.permanent_set, b.law.permanent_set) << "pair " << q;
+    EXPECT_EQ(a.law.turning_point, b.law.turning_point) << "pair " << q;
+    EXPECT_EQ(a.law.unloading_zero, b.law.unloading_zero) << "pair " << q;
+    EXPECT_EQ(a.law.force, b.law.force) << "pair " << q;
+  }
+  for (int e = 0; e < kMaxEllipsoids; ++e)
+    EXPECT_EQ(ev.contacts.ellipsoid_force[e], printed.contacts.ellipsoid_force[e]) << e;
+  for (int n = 0; n < kBeltSegments; ++n) {
+    EXPECT_EQ(ev.belts[n].force, printed.belts[n].force) << "belt " << n;
+    EXPECT_EQ(next.belts[n].permanent_set, next_printed.belts[n].permanent_set) << "belt " << n;
+  }
+  EXPECT_EQ(ev.contacts.negative_set_warnings, printed.contacts.negative_set_warnings);
+  EXPECT_EQ(ev.belt_warnings, printed.belt_warnings);
+  EXPECT_TRUE(ev.contacts.interactions.empty()) << "the marks are cleared, nothing listed";
 }
 
 // With a debug sink every evaluation records, so that the printout of Table 17 is that of every
@@ -111,7 +167,7 @@ TEST(TrialEvaluation, RecordsWhenThereIsADebugSink) {
   ForceMemory next = occupant.initial_memory();
   Evaluation ev;
   fill_with_marks(next, ev);
-  occupant.evaluate(0.065, c.z, c.zd, c.memory, next, ev, ws, &sink, false);
+  occupant.evaluate(0.065, c.z, c.zd, c.memory, next, ev, ws, &sink, EvaluationPurpose::Trial);
   EXPECT_EQ(ev.contacts.interactions.size(), 28u);
   for (const InteractionMemory& m : next.interactions) EXPECT_NE(m.law.permanent_set, -123.0);
 }

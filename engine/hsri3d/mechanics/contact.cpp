@@ -197,15 +197,25 @@ void print_lever_arms(int id, Segment segment, const ForceContext& ctx, const Ve
   ctx.debug->line(7, id, QS.data(), kDof);
 }
 
-// One ellipsoid-surface pair (2.5.3)-(2.5.23): adds its force to QS. With `record`
-// (ctx.record), writes the memory this pair leaves to the next point (`next`) and its
-// interaction (`out`). `record` and `dbg` (ctx.debug) come as values read once per evaluation:
-// read from ctx, they would be read again for every pair, since the writes to `next` and `out`
-// may alias ctx for all the compiler knows (0.3 M more instructions in the sample run).
-void add_pair_force(const Model& m, const ForceContext& ctx, bool record, DebugSink* dbg,
+// What a pair writes besides its force, read once per evaluation from the ForceContext. Read
+// from ctx inside the pair's function, these would be read again for every pair, since the
+// writes to the memory and to the records may alias ctx for all the compiler knows (0.3 M more
+// instructions in the sample run).
+struct PairWrites {
+  bool memory;       // ctx.record: the memory to commit, the ellipsoid's force, the warnings
+  bool interaction;  // ctx.record and ctx.list_interactions: its interaction (Table 14)
+  DebugSink* debug;  // ctx.debug
+};
+
+// One ellipsoid-surface pair (2.5.3)-(2.5.23): adds its force to QS, and writes what `w` says:
+// the memory this pair leaves to the next point (`next`), its share of the ellipsoid's force
+// and its warning, its interaction (`out`).
+void add_pair_force(const Model& m, const ForceContext& ctx, PairWrites w,
                     const PlacedEllipsoid& pe, int k, const SurfacePlacement& s,
                     const InteractionMemory& mem, InteractionMemory& next, Vec12& QS,
                     ContactOutcome& out) {
+  const bool record = w.memory;
+  DebugSink* dbg = w.debug;
   const int e = pe.index;
   const Ellipsoid& el = pe.ellipsoid;
   const ContactSurface& c = m.contacts[k];
@@ -246,8 +256,13 @@ void add_pair_force(const Model& m, const ForceContext& ctx, bool record, DebugS
   // The penetration-limit test on first contact: a first deflection deeper than the limit
   // means the ellipsoid came from behind; no force until it is wholly in front again.
   const bool from_behind = mem.touching ? mem.from_behind : (delta > c.penetration_limit);
-  // A trial needs the force alone, and a pair that came from behind has none.
-  if (!record && from_behind) return;
+  // A pair that came from behind has no force. A trial needs the force alone; an established
+  // point off the print times needs this pair's memory alone: it touches, from behind, its law
+  // as it was (what the full computation below leaves for it).
+  if (from_behind && !w.interaction) {
+    if (record) next = InteractionMemory{mem.law, true, true};
+    return;
+  }
 
   // Position and velocity of the material point; its Jacobian only where a force acts.
   const Vec3 r0_b = el.center_b - pe.D2.cwiseProduct(nb) * (1.0 / h);
@@ -287,6 +302,7 @@ void add_pair_force(const Model& m, const ForceContext& ctx, bool record, DebugS
   next = InteractionMemory{law_next, true, from_behind};
   out.ellipsoid_force[e] += force;
 
+  if (!w.interaction) return;
   // The printed impact coordinates are the surface coordinates times the side lengths (inches).
   out.interactions.push_back({.ellipsoid = e + 1,
                               .contact = k + 1,
@@ -320,6 +336,7 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
 
   if (dbg) print_surfaces(m, placed, *dbg);
 
+  const PairWrites writes{record, record && ctx.list_interactions, dbg};
   // `next` is written only when the evaluation records; a trial passes a stand-in.
   InteractionMemory unrecorded;
   for (int e = 0; e < kMaxEllipsoids; ++e) {
@@ -338,7 +355,7 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
     for (int q = pairs.first[e]; q < pairs.first[e + 1]; ++q) {
       const int k = pairs.pairs[q].contact;
       InteractionMemory& pair_next = record ? next[q] : unrecorded;
-      add_pair_force(m, ctx, record, dbg, pe, k, placed[k], last[q], pair_next, QS, out);
+      add_pair_force(m, ctx, writes, pe, k, placed[k], last[q], pair_next, QS, out);
     }
   }
   Q += QS;

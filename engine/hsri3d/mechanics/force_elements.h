@@ -28,6 +28,10 @@ struct ForceContext {
   // memory and those records would be thrown away, so they are not written. (The belt and joint
   // states, fixed arrays filled in place, are written either way.)
   bool record = true;
+  // Whether the contacts also list their interactions (Table 14): only at print points, the
+  // only ones that keep them (implies `record`). Off a print point, the pairs that came from
+  // behind are then done once it is known that they still touch.
+  bool list_interactions = true;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -98,14 +102,17 @@ using SurfacePlacements = std::array<SurfacePlacement, kMaxContacts>;
 void place_surfaces(const Model& m, const VehicleState& v, double t, SurfacePlacements& placed);
 
 struct ContactOutcome {
-  std::vector<InteractionState> interactions;  // every pair with deflection > 0
+  // Every pair with deflection > 0, when the evaluation lists them (ctx.list_interactions);
+  // empty otherwise.
+  std::vector<InteractionState> interactions;
   std::array<double, kMaxEllipsoids> ellipsoid_force{};
   std::vector<std::pair<int, int>> negative_set_warnings;  // (ellipsoid, contact)
 };
 
 // Adds Q_C for all ellipsoid-contact pairs; `next` receives the memory to commit (`last` and
 // `next` hold one memory per pair). The surfaces are placed at ctx's vehicle state (`placed`).
-// Without ctx.record, `next` and `out` are left as they are (Q alone is added to).
+// Without ctx.record, `next` and `out` are left as they are (Q alone is added to); without
+// ctx.list_interactions, out.interactions is left empty.
 void add_contact_forces(const Model& m, const ContactPairs& pairs, const SurfacePlacements& placed,
                         const ForceContext& ctx, const InteractionMemories& last,
                         InteractionMemories& next, Vec12& Q, ContactOutcome& out);

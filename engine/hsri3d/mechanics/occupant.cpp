@@ -125,7 +125,7 @@ const VehicleState& ThreeSegmentOccupant::vehicle_at(double t, OccupantWorkspace
 void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
                                     const ForceMemory& last, ForceMemory& next, Evaluation& ev,
                                     OccupantWorkspace& ws, DebugSink* debug,
-                                    bool establishing) const {
+                                    EvaluationPurpose purpose) const {
   // Run-away and singular angles (Table 19): stop with the report's message.
   for (int k = 3; k < kDof; ++k) {
     if (!std::isfinite(z[k]) || std::abs(z[k]) > 10.0)
@@ -197,8 +197,14 @@ void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
       }
   }
   // Stage 3: force elements, each adding to its own share of Q.
-  const ForceContext ctx{
-      t, body, ev.vehicle, literal_negative_force_rule_, debug, establishing || debug != nullptr};
+  const bool everything = debug != nullptr;  // the printout is that of every evaluation
+  const ForceContext ctx{t,
+                         body,
+                         ev.vehicle,
+                         literal_negative_force_rule_,
+                         debug,
+                         purpose != EvaluationPurpose::Trial || everything,
+                         purpose == EvaluationPurpose::Printed || everything};
   ev.QC.setZero();
   ev.QB.setZero();
   ev.QJ.setZero();

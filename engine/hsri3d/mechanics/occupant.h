@@ -49,6 +49,19 @@ struct Evaluation {
   std::array<Mat3, kSegments> orientation;
 };
 
+// What an evaluation is for, which decides what it writes besides the accelerations and the Q's.
+enum class EvaluationPurpose {
+  // One the integrator will not establish (the predictor's, the corrections' before the last,
+  // the starter's stages): nothing else.
+  Trial,
+  // An established point: also the memory to commit, the contact force of each ellipsoid, the
+  // belts' and joints' states and the warnings (what every step records, STASH).
+  Established,
+  // An established point on a print time: also the contact interactions (Table 14), which only
+  // the printed points keep.
+  Printed,
+};
+
 // The vehicle and the contact surfaces placed at one time: the same for every evaluation at that
 // time (the predictor and the corrections of one step), so placed once per time. A cache: its
 // content follows from the time alone.
@@ -80,14 +93,15 @@ class ThreeSegmentOccupant {
   // `debug` (may be null). Throws SimulationError on the fatal conditions of Table 19 (an angle
   // beyond ten radians, the Euler singularity, a mass matrix not positive definite) and
   // NonFiniteStateError when a force is not finite.
-  // A trial (`establishing` false, no debug sink) is an evaluation the integrator will not
-  // establish: it finds the accelerations (ev.zdd, the Q's, the segments' accelerations) and
-  // leaves `next`, the contact interactions, the belts' memories and the warnings of `ev` as they
-  // were, since they would be thrown away. With a debug sink every evaluation records, so that its
-  // printout is that of every evaluation.
+  // `purpose` says what else it writes. A trial (no debug sink) finds the accelerations (ev.zdd,
+  // the Q's, the segments' accelerations) and leaves `next`, the contact interactions, the belts'
+  // memories and the warnings of `ev` as they were, since they would be thrown away. An
+  // established point off the print times leaves the contact interactions empty. With a debug
+  // sink every evaluation writes everything, so that its printout is that of every evaluation.
   void evaluate(double t, const Vec12& z, const Vec12& zd, const ForceMemory& last,
                 ForceMemory& next, Evaluation& ev, OccupantWorkspace& ws,
-                DebugSink* debug = nullptr, bool establishing = true) const;
+                DebugSink* debug = nullptr,
+                EvaluationPurpose purpose = EvaluationPurpose::Printed) const;
 
   const Model& model() const { return model_; }
   const BodyGeometry& geometry() const { return geometry_; }

@@ -29,7 +29,13 @@ void OccupantSystem::accelerations(double t, const VecX& z, const VecX& zd, VecX
     // memory that point started from.
     s.memory = s.memory_before;
   }
-  occupant_.evaluate(t, z, zd, s.memory, trial_next_, trial_, workspace_, debug_, establish);
+  // An established point lists its contact interactions only on a print time, where STASH
+  // keeps them (Run::record).
+  const EvaluationPurpose purpose = !establish ? EvaluationPurpose::Trial
+                                    : print_time(occupant_.model(), t)
+                                        ? EvaluationPurpose::Printed
+                                        : EvaluationPurpose::Established;
+  occupant_.evaluate(t, z, zd, s.memory, trial_next_, trial_, workspace_, debug_, purpose);
   zdd = trial_.zdd;
   if (!establish) return;
   // Commit by swapping: memory_before takes the memory this point started from, memory the

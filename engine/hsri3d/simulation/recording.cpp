@@ -3,8 +3,17 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace hsri3d {
+
+std::optional<double> print_time(const Model& m, double t) {
+  const double dt_print = m.controls.dt_print;
+  const double eps = m.effective_time_epsilon();
+  const double k = std::round(t / dt_print);
+  if (std::abs(t - k * dt_print) <= eps && t <= m.switches.t_max + eps) return k * dt_print;
+  return std::nullopt;
+}
 
 PrintPoint print_point(const ThreeSegmentOccupant& occupant, const Evaluation& ev) {
   PrintPoint p;

@@ -4,6 +4,7 @@
 // a print time give a PrintPoint (the printed pages, Tables 10-15). New negative-permanent-set
 // warnings become messages in the report's words, once per interaction and belt segment.
 
+#include <optional>
 #include <vector>
 
 #include "hsri3d/mechanics/occupant.h"
@@ -11,6 +12,11 @@
 #include "hsri3d/simulation/time_history.h"
 
 namespace hsri3d {
+
+// The print time of an established time t (STASH): within the time epsilon of a multiple k of
+// the print step, and not beyond the final time, it is printed as k times the print step.
+// Nothing for any other time.
+std::optional<double> print_time(const Model& m, double t);
 
 PrintPoint print_point(const ThreeSegmentOccupant& occupant, const Evaluation& ev);
 StepSample step_sample(const ThreeSegmentOccupant& occupant, const Evaluation& ev);

@@ -56,14 +56,12 @@ void Run::with_engine(Body&& body) {
 // a PrintPoint. A point established again (a starter's improvement) replaces its first recording.
 void Run::record(const ThreeSegmentOccupant& occupant, const Evaluation& ev) {
   const Model& m = *model_;
-  const double dt_print = m.controls.dt_print;
   const double eps = m.effective_time_epsilon();
   StepSample sample = step_sample(occupant, ev);
-  const double k = std::round(ev.t / dt_print);
   std::optional<PrintPoint> point;
-  if (std::abs(ev.t - k * dt_print) <= eps && ev.t <= m.switches.t_max + eps) {
+  if (const std::optional<double> printed = print_time(m, ev.t)) {
     point = print_point(occupant, ev);
-    point->time = k * dt_print;
+    point->time = *printed;
   }
   // Nothing that is not finite is recorded: the run stops here, keeping the steps before.
   require_finite_step(ev.t, ev.z, ev.zd, ev.zdd, sample, point ? &*point : nullptr);
