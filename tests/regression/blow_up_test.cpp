@@ -161,13 +161,24 @@ TEST(BlowUp, TheCheckNamesTheFirstQuantityThatIsNotFinite) {
   // A finite step passes.
   const PrintPoint finite;
   EXPECT_NO_THROW(require_finite_step(0.01, zero, zero, zero, StepSample{}, &finite));
+  // The accelerations are checked; when one is not finite, the shares of Q are named before
+  // it. (A share that is not finite always makes an acceleration so: the decks below.)
+  VecX zdd = zero;
+  zdd[4] = NAN;
   try {
     const VecX contact = VecX::Constant(12, INFINITY);
-    require_finite_accelerations(0.02, zero, zero, zero, contact, zero, zero);
+    require_finite_accelerations(0.02, zdd, zero, zero, contact, zero, zero);
     FAIL() << "no error";
   } catch (const NonFiniteStateError& e) {
     EXPECT_EQ(e.quantity(), "CONTACT FORCE(1)");
   }
+  try {
+    require_finite_accelerations(0.02, zdd, zero, zero, zero, zero, zero);
+    FAIL() << "no error";
+  } catch (const NonFiniteStateError& e) {
+    EXPECT_EQ(e.quantity(), "GENERALIZED ACCELERATION(5)");
+  }
+  EXPECT_NO_THROW(require_finite_accelerations(0.02, zero, zero, zero, zero, zero, zero));
 }
 
 // A field right-adjusted in its 10 columns (the reader wants E-format numbers so).

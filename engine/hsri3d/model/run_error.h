@@ -76,10 +76,12 @@ class Finder {
 template <typename V>
 void require_finite_accelerations(double t, const V& zdd, const V& QG, const V& QT, const V& QC,
                                   const V& QB, const V& QJ) {
-  // The common case costs a pass over the numbers; names are looked for only when one is bad.
-  if (zdd.allFinite() && QG.allFinite() && QT.allFinite() && QC.allFinite() && QB.allFinite() &&
-      QJ.allFinite())
-    return;
+  // The common case costs a pass over the accelerations; names are looked for only when one is
+  // bad. Finite accelerations mean finite shares: a share not finite makes that entry of their
+  // sum Q not finite (IEEE: inf + x = inf, inf - inf and NaN + x are NaN), and the solve's
+  // forward and back substitutions carry it into the same entry of zdd (x_k = (y_k - s) / d_k
+  // is not finite when y_k is not, whatever s and d_k > 0).
+  if (zdd.allFinite()) return;
   finite_check::Finder f;
   f.vector(QG, "GRAVITY FORCE");
   f.vector(QT, "VELOCITY-PRODUCT FORCE");
