@@ -12,7 +12,8 @@ namespace {
 
 // `establishing`: false for a trial evaluation (the predictor's and the corrections' but the
 // last: about two of every three), true for one the integrator establishes, which also writes
-// the load-deflection memory to commit and the interaction records.
+// the load-deflection memory to commit and, t = 0.065 s being a print time, the interaction
+// records (EvaluationPurpose::Printed).
 void right_hand_side(benchmark::State& state, bool establishing) {
   const Model& m = sample_model();
   const ThreeSegmentOccupant occupant(m);

@@ -47,24 +47,31 @@ void fill_with_marks(ForceMemory& next, Evaluation& ev) {
   ev.belt_warnings.assign(1, -1);
 }
 
+// One evaluation at the mid-crash state from its committed memory, into a memory to commit and
+// an evaluation of its own (filled with marks first when `marked`, to see what it leaves alone).
+struct Evaluated {
+  ForceMemory next;
+  Evaluation ev;
+};
+Evaluated evaluate(const ThreeSegmentOccupant& occupant, const MidCrash& c,
+                   EvaluationPurpose purpose, bool marked, DebugSink* debug = nullptr) {
+  Evaluated r{occupant.initial_memory(), {}};
+  if (marked) fill_with_marks(r.next, r.ev);
+  OccupantWorkspace ws;
+  occupant.evaluate(0.065, c.z, c.zd, c.memory, r.next, r.ev, ws, debug, purpose);
+  return r;
+}
+
 TEST(TrialEvaluation, SameAccelerationsAsEstablishingWithoutItsMemoryOrRecords) {
   const MidCrash c = mid_crash();
   const ThreeSegmentOccupant occupant(c.model);
-  const double t = 0.065;
 
-  OccupantWorkspace ws;
-  ForceMemory next_established = occupant.initial_memory();
-  Evaluation established;
-  occupant.evaluate(t, c.z, c.zd, c.memory, next_established, established, ws, nullptr,
-                    EvaluationPurpose::Printed);
+  const auto [next_established, established] =
+      evaluate(occupant, c, EvaluationPurpose::Printed, false);
   ASSERT_EQ(established.contacts.interactions.size(), 28u) << "pairs touching at 0.065 s";
   ASSERT_GT(established.joints[0].stop_moment.norm(), 0.0) << "the head at its neck stop";
 
-  ForceMemory next_trial = occupant.initial_memory();
-  Evaluation trial;
-  fill_with_marks(next_trial, trial);
-  occupant.evaluate(t, c.z, c.zd, c.memory, next_trial, trial, ws, nullptr,
-                    EvaluationPurpose::Trial);
+  const auto [next_trial, trial] = evaluate(occupant, c, EvaluationPurpose::Trial, true);
 
   // The accelerations and every share of Q, bit for bit.
   for (int k = 0; k < kDof; ++k) {
@@ -86,11 +93,7 @@ TEST(TrialEvaluation, SameAccelerationsAsEstablishingWithoutItsMemoryOrRecords) 
   EXPECT_EQ(trial.belt_warnings.size(), 1u);
 
   // The establishing evaluation wrote a memory for every pair (none of the marks survive it).
-  ForceMemory next_again = occupant.initial_memory();
-  Evaluation again;
-  fill_with_marks(next_again, again);
-  occupant.evaluate(t, c.z, c.zd, c.memory, next_again, again, ws, nullptr,
-                    EvaluationPurpose::Printed);
+  const auto [next_again, again] = evaluate(occupant, c, EvaluationPurpose::Printed, true);
   for (std::size_t q = 0; q < next_again.interactions.size(); ++q)
     EXPECT_EQ(next_again.interactions[q].law.permanent_set,
               next_established.interactions[q].law.permanent_set)
@@ -106,25 +109,17 @@ TEST(TrialEvaluation, SameAccelerationsAsEstablishingWithoutItsMemoryOrRecords) 
 TEST(TrialEvaluation, EstablishedOffAPrintTimeWritesAllButTheInteractions) {
   const MidCrash c = mid_crash();
   const ThreeSegmentOccupant occupant(c.model);
-  const double t = 0.065;
-  OccupantWorkspace ws;
-  ForceMemory next_printed = occupant.initial_memory();
-  Evaluation printed;
-  occupant.evaluate(t, c.z, c.zd, c.memory, next_printed, printed, ws, nullptr,
-                    EvaluationPurpose::Printed);
+  const auto [next_printed, printed] = evaluate(occupant, c, EvaluationPurpose::Printed, false);
   ASSERT_EQ(printed.contacts.interactions.size(), 28u);
-  int from_behind = 0;
-  for (const InteractionState& i : printed.contacts.interactions) from_behind += i.force == 0.0;
+  int without_force = 0;  // from behind, or beyond the surface's edges
+  for (const InteractionState& i : printed.contacts.interactions) without_force += i.force == 0.0;
   int touching_from_behind = 0;
   for (const InteractionMemory& m : next_printed.interactions)
     touching_from_behind += m.touching && m.from_behind;
   ASSERT_GE(touching_from_behind, 1) << "the skip must be exercised: a pair touching from behind";
-  ASSERT_GE(from_behind, touching_from_behind);
+  ASSERT_GE(without_force, touching_from_behind);
 
-  ForceMemory next = occupant.initial_memory();
-  Evaluation ev;
-  fill_with_marks(next, ev);
-  occupant.evaluate(t, c.z, c.zd, c.memory, next, ev, ws, nullptr, EvaluationPurpose::Established);
+  const auto [next, ev] = evaluate(occupant, c, EvaluationPurpose::Established, true);
   for (int k = 0; k < kDof; ++k) {
     EXPECT_EQ(ev.zdd[k], printed.zdd[k]) << "zdd " << k;
     EXPECT_EQ(ev.QC[k], printed.QC[k]) << "Q_C " << k;
@@ -162,12 +157,8 @@ class SilentSink final : public DebugSink {
 TEST(TrialEvaluation, RecordsWhenThereIsADebugSink) {
   const MidCrash c = mid_crash();
   const ThreeSegmentOccupant occupant(c.model);
-  OccupantWorkspace ws;
   SilentSink sink;
-  ForceMemory next = occupant.initial_memory();
-  Evaluation ev;
-  fill_with_marks(next, ev);
-  occupant.evaluate(0.065, c.z, c.zd, c.memory, next, ev, ws, &sink, EvaluationPurpose::Trial);
+  const auto [next, ev] = evaluate(occupant, c, EvaluationPurpose::Trial, true, &sink);
   EXPECT_EQ(ev.contacts.interactions.size(), 28u);
   for (const InteractionMemory& m : next.interactions) EXPECT_NE(m.law.permanent_set, -123.0);
 }
