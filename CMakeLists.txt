@@ -71,6 +71,7 @@ target_link_libraries(hsri3d_model INTERFACE Eigen3::Eigen fmt::fmt nlohmann_jso
 target_compile_definitions(hsri3d_model INTERFACE HSRI3D_VERSION="${PROJECT_VERSION}")
 
 # part -> the parts it uses
+set(HSRI3D_DEPS_optional "")
 set(HSRI3D_DEPS_deck "mechanics")
 set(HSRI3D_DEPS_scenario "deck")
 set(HSRI3D_DEPS_mechanics "")
@@ -79,12 +80,12 @@ set(HSRI3D_DEPS_simulation "mechanics;integration")
 set(HSRI3D_DEPS_injury "simulation;mechanics")
 set(HSRI3D_DEPS_output "simulation;injury;mechanics")
 set(HSRI3D_DEPS_query "output;simulation")
-set(HSRI3D_DEPS_picture "output;simulation;mechanics")
-set(HSRI3D_DEPS_testdata "output;injury;simulation")
+set(HSRI3D_DEPS_picture "output;simulation;mechanics;optional")
+set(HSRI3D_DEPS_testdata "output;injury;simulation;optional")
 set(HSRI3D_DEPS_correlation "testdata;injury")
 set(HSRI3D_DEPS_report "picture;injury;output;simulation;deck;mechanics")
-set(HSRI3D_DEPS_study "scenario;deck;simulation;injury;output;report")
-set(HSRI3D_PARTS deck scenario mechanics integration simulation injury output query picture testdata
+set(HSRI3D_DEPS_study "scenario;deck;simulation;injury;output;report;optional")
+set(HSRI3D_PARTS optional deck scenario mechanics integration simulation injury output query picture testdata
     correlation report study)
 set(HSRI3D_PART_TARGETS "")
 foreach(part ${HSRI3D_PARTS})
@@ -118,13 +119,53 @@ endforeach()
 foreach(part mechanics integration simulation)
   target_compile_options(hsri3d_${part} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
 endforeach()
-get_target_property(picture_kind hsri3d_picture TYPE)
-if(picture_kind STREQUAL "INTERFACE_LIBRARY")
-  target_link_libraries(hsri3d_picture INTERFACE PkgConfig::CAIRO GIF::GIF)
-else()
-  target_link_libraries(hsri3d_picture PUBLIC PkgConfig::CAIRO GIF::GIF)
-endif()
-target_link_libraries(hsri3d_testdata PUBLIC PkgConfig::LIBZIP)
+# cairo and giflib (pictures), libzip (ISO-MME zip files) and OpenMPI (studies over ranks) are
+# opened at their first use, not linked (optional/, docs/performance.md "Seventh round"):
+# the build takes their headers and the names of their files. The soname is the library's own
+# (objdump), so that the program opens the version it was compiled against.
+function(hsri3d_soname out library)
+  execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${library} OUTPUT_VARIABLE dump RESULT_VARIABLE rc
+                  ERROR_QUIET)
+  if(NOT rc EQUAL 0 OR NOT dump MATCHES "SONAME[ \t]+([^ \t\r\n]+)")
+    message(FATAL_ERROR "cannot read the soname of ${library} (objdump -p)")
+  endif()
+  set(${out} ${CMAKE_MATCH_1} PARENT_SCOPE)
+endfunction()
+# The library file among a package's link libraries whose name begins with `stem`: its soname,
+# the folder of the file it names, and the Debian package that has it (dpkg-query; `package`
+# where dpkg is not there), for the Depends of the Debian package (cmake/package.cmake).
+function(hsri3d_optional_library var stem purpose package)
+  set(found "")
+  foreach(candidate ${ARGN})
+    get_filename_component(file "${candidate}" NAME)
+    if(file MATCHES "^${stem}\\.so" AND EXISTS "${candidate}")
+      set(found "${candidate}")
+      break()
+    endif()
+  endforeach()
+  if(NOT found)
+    message(FATAL_ERROR "no ${stem}.so among ${ARGN}")
+  endif()
+  hsri3d_soname(soname "${found}")
+  get_filename_component(real "${found}" REALPATH)
+  get_filename_component(dir "${real}" DIRECTORY)
+  execute_process(COMMAND dpkg-query -S "${dir}/${soname}" OUTPUT_VARIABLE owner
+                  RESULT_VARIABLE rc ERROR_QUIET)
+  if(rc EQUAL 0 AND owner MATCHES "^([^:, ]+)")
+    set(package ${CMAKE_MATCH_1})
+  endif()
+  set(HSRI3D_OPTIONAL_LIBRARIES "${HSRI3D_OPTIONAL_LIBRARIES}inline constexpr LibraryName ${var}{\"${soname}\", \"${dir}/${soname}\", \"${purpose}\", \"${package}\"};\n" PARENT_SCOPE)
+  set(HSRI3D_OPTIONAL_PACKAGES ${HSRI3D_OPTIONAL_PACKAGES} ${package} PARENT_SCOPE)
+endfunction()
+set(HSRI3D_OPTIONAL_LIBRARIES "")
+set(HSRI3D_OPTIONAL_PACKAGES "")
+hsri3d_optional_library(kCairoLibrary libcairo "pictures and plots" libcairo2 ${CAIRO_LINK_LIBRARIES})
+hsri3d_optional_library(kGifLibrary libgif "animated GIFs" libgif7 ${GIF_LIBRARIES})
+hsri3d_optional_library(kZipLibrary libzip "ISO-MME zip files" libzip4 ${LIBZIP_LINK_LIBRARIES})
+target_include_directories(hsri3d_optional SYSTEM PUBLIC ${CAIRO_INCLUDE_DIRS} ${GIF_INCLUDE_DIRS}
+                           ${LIBZIP_INCLUDE_DIRS})
+target_compile_options(hsri3d_optional PUBLIC ${CAIRO_CFLAGS_OTHER} ${LIBZIP_CFLAGS_OTHER})
+target_link_libraries(hsri3d_optional PUBLIC ${CMAKE_DL_LIBS})
 # Scenarios are read with yaml-cpp (Debian's libyaml-cpp-dev).
 target_link_libraries(hsri3d_scenario PUBLIC yaml-cpp)
 # A study's results database is SQLite (Debian's libsqlite3-dev; docs/studies.md).
@@ -137,11 +178,21 @@ if(HSRI3D_MPI)
   set(MPI_CXX_SKIP_MPICXX ON)  # the C interface only (the C++ bindings are deprecated)
   find_package(MPI COMPONENTS CXX)
   if(MPI_CXX_FOUND)
-    target_link_libraries(hsri3d_study PUBLIC MPI::MPI_CXX)
-    target_compile_definitions(hsri3d_study PUBLIC HSRI3D_HAVE_MPI=1)
+    hsri3d_optional_library(kMpiLibrary libmpi "studies over MPI ranks" libopenmpi3
+                            ${MPI_CXX_LIBRARIES})
+    target_include_directories(hsri3d_optional SYSTEM PUBLIC ${MPI_CXX_INCLUDE_DIRS})
+    target_compile_definitions(hsri3d_optional PUBLIC HSRI3D_HAVE_MPI=1
+                               ${MPI_CXX_COMPILE_DEFINITIONS})
     set(HSRI3D_STUDY_MPI ON)
   endif()
 endif()
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/hsri3d_optional_libraries.h CONTENT
+"#pragma once
+// Written by CMakeLists.txt: the optional libraries this build was compiled against.
+#include \"hsri3d/optional/shared_library.h\"
+namespace hsri3d::optional {
+${HSRI3D_OPTIONAL_LIBRARIES}}  // namespace hsri3d::optional
+")
 add_library(hsri3d_engine INTERFACE)
 target_link_libraries(hsri3d_engine INTERFACE ${HSRI3D_PART_TARGETS})
 
@@ -238,7 +289,9 @@ if(HSRI3D_BENCH)
   if(HSRI3D_BENCH_SOURCES)
     add_executable(hsri3d_bench ${HSRI3D_BENCH_SOURCES})
     target_link_libraries(hsri3d_bench PRIVATE hsri3d_engine benchmark::benchmark)
-    target_compile_definitions(hsri3d_bench PRIVATE HSRI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    target_compile_definitions(hsri3d_bench PRIVATE HSRI3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                               HSRI3D_BINARY="$<TARGET_FILE:hsri3d>")
+    add_dependencies(hsri3d_bench hsri3d)  # BM_Program* start the program
   endif()
 endif()
 

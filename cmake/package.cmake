@@ -1,8 +1,9 @@
 # The Debian packages: `cpack -G DEB` in the build folder (docs/install.md).
 #   hsri3d       the program, the reports' front end, the sample deck, man pages (runtime)
 #   hsri3d-dev   the engine's static libraries, headers and CMake package (development)
-# The runtime package's Depends come from dpkg-shlibdeps (the libraries the program links:
-# cairo, giflib, fmt, libstdc++); the development package names the -dev packages whose headers
+# The runtime package's Depends come from dpkg-shlibdeps (the libraries the program links: fmt,
+# yaml-cpp, SQLite, libstdc++) and the packages of the libraries it opens at their first use
+# (cairo, giflib, libzip, OpenMPI: HSRI3D_OPTIONAL_PACKAGES, CMakeLists.txt); the development package names the -dev packages whose headers
 # the engine's headers include and whose libraries its parts link.
 set(CPACK_PACKAGE_NAME hsri3d)
 set(CPACK_PACKAGE_VENDOR "hsri3d")
@@ -22,6 +23,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME hsri3d)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
+list(JOIN HSRI3D_OPTIONAL_PACKAGES ", " CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME hsri3d-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # ctest debian_package (docs/install.md): `cpack -G DEB` makes the packages hsri3d and hsri3d-dev;
-# their Depends name what the program links (from dpkg-shlibdeps) and the -dev packages the
-# engine's headers need; their contents are where Debian expects them; the program unpacked from
-# the package checks the sample deck and writes a report with the packaged bundle.
+# their Depends name what the program links (from dpkg-shlibdeps) and what it opens at first
+# use (optional/), and the -dev packages the engine's headers need; their contents are where
+# Debian expects them; the program unpacked from the package checks the sample deck and writes a
+# report with the packaged bundle.
 #   package_test.sh BUILD_DIR
 set -euo pipefail
 build="$(cd "$1" && pwd)"
@@ -26,7 +27,7 @@ dev="$tmp/packages/hsri3d-dev_${version}_${arch}.deb"
 
 field() { dpkg-deb --field "$1" "$2"; }
 depends=$(field "$runtime" Depends)
-for lib in libcairo2 libgif7 libfmt libstdc++6 libc6; do
+for lib in libcairo2 libgif7 libzip4 libfmt libstdc++6 libc6; do
   [[ "$depends" == *"$lib"* ]] || fail "hsri3d Depends lacks $lib: $depends"
 done
 dev_depends=$(field "$dev" Depends)

@@ -1,13 +1,13 @@
 // ISO-MME data sets and CSV test files (testdata/test_data.h): the writer and reader round trip
 // (also through a zip), the export's sampling and units, and bad data sets.
 #include <gtest/gtest.h>
-#include <zip.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "hsri3d/optional/zip_library.h"
 #include "hsri3d/testdata/export_channels.h"
 #include "hsri3d/testdata/test_data.h"
 #include "hsri3d/testdata/units.h"

@@ -2,7 +2,6 @@
 #include "hsri3d/picture/animation.h"
 
 #include <fmt/format.h>
-#include <gif_lib.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,6 +12,8 @@
 #include <cstring>
 #include <filesystem>
 #include <vector>
+
+#include "hsri3d/optional/gif_library.h"
 
 extern char** environ;
 

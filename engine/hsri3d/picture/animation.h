@@ -3,12 +3,12 @@
 // a 6x6x6 colour cube and 40 greys), and MP4 or WebM encoded by ffmpeg from PNG frames when
 // ffmpeg is installed (Debian: apt-get install ffmpeg).
 
-#include <cairo.h>
-
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "hsri3d/optional/cairo_library.h"
 
 namespace hsri3d::picture {
 

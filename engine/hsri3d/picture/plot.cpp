@@ -1,8 +1,6 @@
 // Time-history charts through cairo (report Figures 20-39).
 #include "hsri3d/picture/plot.h"
 
-#include <cairo-svg.h>
-#include <cairo.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -12,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "hsri3d/optional/cairo_library.h"
 #include "hsri3d/output/channels.h"
 #include "hsri3d/output/csv_cells.h"
 #include "hsri3d/output/movie_file.h"

@@ -1,13 +1,13 @@
 // Frames through the camera of report 5.1, drawn with cairo (SVG and PNG surfaces).
 #include "hsri3d/picture/render.h"
 
-#include <cairo-svg.h>
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 
 #include "hsri3d/mechanics/rotation.h"
+#include "hsri3d/optional/cairo_library.h"
 
 namespace hsri3d::picture {
 

@@ -3,10 +3,9 @@
 // through the camera, drawn with cairo onto the 9.375-inch picture square of report 5.1, as SVG
 // or PNG. The square maps to `pixels` on a side (SVG: points; PNG: pixels).
 
-#include <cairo.h>
-
 #include <string>
 
+#include "hsri3d/optional/cairo_library.h"
 #include "hsri3d/picture/camera.h"
 #include "hsri3d/picture/stick_figure.h"
 

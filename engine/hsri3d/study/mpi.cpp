@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #ifdef HSRI3D_HAVE_MPI
-#include <mpi.h>
+#include "hsri3d/optional/mpi_library.h"
 #endif
 
 namespace hsri3d::study {

@@ -1,7 +1,6 @@
 // Reading ISO/TS 13499 data sets (a folder, its .mme file, or a zip of either, read with libzip)
 // and CSV test files (test_data.h).
 #include <fmt/format.h>
-#include <zip.h>
 
 #include <algorithm>
 #include <cctype>
@@ -12,6 +11,7 @@
 #include <memory>
 #include <sstream>
 
+#include "hsri3d/optional/zip_library.h"
 #include "hsri3d/testdata/test_data.h"
 #include "hsri3d/testdata/units.h"
 
