@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <optional>
@@ -84,32 +85,62 @@ void Run::record(const ThreeSegmentOccupant& occupant, const Evaluation& ev) {
   take_new_warnings(ev, state_.occupant, result_.messages);
 }
 
+namespace {
+
+// The run's processor time (the S card's execution limit, and debug switch 9), in ms: that of
+// the thread that advances it (a study runs several at once in one process), from `before`, the
+// time of the run's earlier advances. Reading it is a system call (1.3 us on the machine of
+// docs/performance.md, a quarter of a step's cost); reading the wall clock is not (26 ns), and a
+// thread cannot have had more processor time than the wall time that passed. So the processor
+// clock is read at a step only once the wall clock says the limit may have been reached.
+class ProcessorClock {
+ public:
+  explicit ProcessorClock(double before)
+      : before_(before), cpu_start_(thread_cpu_ms()), wall_start_(Wall::now()) {}
+  double now() const { return before_ + thread_cpu_ms() - cpu_start_; }
+  bool may_exceed(double limit_ms) const {
+    return before_ + std::chrono::duration<double, std::milli>(Wall::now() - wall_start_).count() >
+           limit_ms;
+  }
+
+ private:
+  using Wall = std::chrono::steady_clock;
+  static double thread_cpu_ms() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return 1e3 * double(ts.tv_sec) + 1e-6 * double(ts.tv_nsec);
+  }
+  double before_, cpu_start_;
+  Wall::time_point wall_start_;
+};
+
+}  // namespace
+
 bool Run::advance(double until) {
   if (ended_) return false;
   const Model& m = *model_;
   const double eps = m.effective_time_epsilon();
   const double t_max = m.switches.t_max;
   const double stop = std::min(until, t_max);
-  const std::clock_t cpu_start = std::clock();
-  const double cpu_before = cpu_ms_;
+  const ProcessorClock cpu(cpu_ms_);
   const double cpu_limit_ms = m.controls.execution_time_limit_min * 60000.0;
-  auto cpu_now = [&] {
-    return cpu_before + 1000.0 * double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-  };
   with_engine([&](Integrator& integrator, const ThreeSegmentOccupant&) {
     while (integrator.time() < stop - eps) {
       // A debug control word takes effect at the first step beyond its time (4.3).
       if (options_.debug) options_.debug->set_time(integrator.time() + eps);
       integrator.step();
-      if (options_.debug) print_main_debug(*options_.debug, integrator, result_.steps, cpu_now());
-      if (cpu_limit_ms > 0.0 && cpu_now() > cpu_limit_ms) {
-        const std::string msg =
-            fmt::format("AT TIME = {:8.4f} RUN TIME LIMIT EXCEED {:6.0f} {:6.0f}",
-                        integrator.time(), cpu_now(), cpu_limit_ms);
-        result_.messages.push_back({RunMessage::Kind::Fatal, integrator.time(), msg});
-        result_.stop_reason = msg;
-        ended_ = true;
-        return;
+      if (options_.debug) print_main_debug(*options_.debug, integrator, result_.steps, cpu.now());
+      if (cpu_limit_ms > 0.0 && cpu.may_exceed(cpu_limit_ms)) {
+        const double used = cpu.now();
+        if (used > cpu_limit_ms) {
+          const std::string msg =
+              fmt::format("AT TIME = {:8.4f} RUN TIME LIMIT EXCEED {:6.0f} {:6.0f}",
+                          integrator.time(), used, cpu_limit_ms);
+          result_.messages.push_back({RunMessage::Kind::Fatal, integrator.time(), msg});
+          result_.stop_reason = msg;
+          ended_ = true;
+          return;
+        }
       }
     }
     if (integrator.time() >= t_max - eps) {
@@ -117,7 +148,7 @@ bool Run::advance(double until) {
       result_.completed = true;
     }
   });
-  cpu_ms_ = cpu_now();
+  cpu_ms_ = cpu.now();
   return !ended_;
 }
 

@@ -54,7 +54,7 @@ class Run {
   RunOptions options_;
   State state_;
   RunResult result_;
-  double cpu_ms_ = 0.0;  // processor time of the run so far (the R card's execution limit)
+  double cpu_ms_ = 0.0;  // processor time of the run so far (the S card's execution limit)
   bool ended_ = false;
 };
 
