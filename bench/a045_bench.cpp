@@ -3,6 +3,7 @@
 // The README's table lists the figures; docs/performance.md says what each one measures.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "hsri3d/output/printed_input.h"
 #include "hsri3d/output/printed_output.h"
 #include "hsri3d/output/results_json.h"
+#include "hsri3d/simulation/process_memory.h"
 #include "sample_run.h"
 
 namespace hsri3d::bench {
@@ -77,4 +79,14 @@ BENCHMARK(BM_RunPerDeck)->Unit(benchmark::kMillisecond);
 }  // namespace
 }  // namespace hsri3d::bench
 
-BENCHMARK_MAIN();
+// The benchmarks run under the program's memory policy (simulation/process_memory.h), so that
+// an iteration costs what a run in a file of decks or in a study costs; with
+// HSRI3D_BENCH_GLIBC_DEFAULTS set, under glibc's own (as the Python module runs).
+int main(int argc, char** argv) {
+  if (!std::getenv("HSRI3D_BENCH_GLIBC_DEFAULTS")) hsri3d::keep_freed_memory();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -3,8 +3,11 @@
 
 #include "command.h"
 #include "exit_codes.h"
+#include "hsri3d/simulation/process_memory.h"
 
 int main(int argc, char** argv) {
+  // A file of decks, a study's runs: each run reuses the memory the one before it freed.
+  hsri3d::keep_freed_memory();
   CLI::App app{"hsri3d " HSRI3D_VERSION
                ": HSRI three-dimensional crash victim simulator (report of 1971, re-implemented)"};
   app.require_subcommand(1);
