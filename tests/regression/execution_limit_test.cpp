@@ -39,9 +39,10 @@ TEST(ExecutionLimit, ALimitBelowTheRunsCostStopsItWithTable19sMessage) {
   EXPECT_GE(used, limit);
   EXPECT_GT(last.time, 0.0);
   EXPECT_LT(last.time, 0.2);
-  // what it established before is kept
-  ASSERT_FALSE(r.steps.empty());
-  EXPECT_LE(r.steps.back().time, last.time + 1e-12);
+  // what it established before is kept (in the starter's phase, the points the starter has
+  // established ahead of the integrator's time too)
+  EXPECT_FALSE(r.steps.empty());
+  EXPECT_FALSE(r.points.empty());
 }
 
 TEST(ExecutionLimit, ALimitAboveTheRunsCostLetsItFinish) {
