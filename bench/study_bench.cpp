@@ -82,6 +82,31 @@ void BM_StudyOfTheSampleDeck(benchmark::State& state) {
 }
 BENCHMARK(BM_StudyOfTheSampleDeck)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The speed-up of 2 threads over 1, each iteration the study on 1 thread and then on 2: the two
+// meet the same state of the machine (whose speed moves by a third from one minute to the next,
+// and BM_StudyOfTheSampleDeck/1 and /2 run a minute apart). speed_up is the ratio of the summed
+// wall times, efficiency the speed-up over 2.
+void BM_StudySpeedUp(benchmark::State& state) {
+  const PreparedStudy& p = prepared();
+  const fs::path db = fs::temp_directory_path() / "hsri3d_study_bench" / "speedup.sqlite";
+  double wall[3] = {0.0, 0.0, 0.0};
+  for (auto _ : state) {
+    for (const int jobs : {1, 2}) {
+      state.PauseTiming();
+      for (const char* ext : {"", "-wal", "-shm"}) fs::remove(db.string() + ext);
+      state.ResumeTiming();
+      RunnerOptions options;
+      options.jobs = jobs;
+      const auto wall0 = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(run_study(p, db.string(), options).done);
+      wall[jobs] += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    }
+  }
+  state.counters["speed_up"] = wall[2] > 0.0 ? wall[1] / wall[2] : 0.0;
+  state.counters["efficiency"] = wall[2] > 0.0 ? wall[1] / wall[2] / 2.0 : 0.0;
+}
+BENCHMARK(BM_StudySpeedUp)->Iterations(6)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 }  // namespace
 }  // namespace hsri3d::bench
 
