@@ -25,7 +25,7 @@ long minor_faults() {
 TEST(ProcessMemory, ASecondRunReusesWhatTheFirstFreed) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer's allocator has its own policy (quarantine), not glibc's";
-#else
+#endif
   ASSERT_TRUE(keep_freed_memory());
   const Model m =
       read_deck_file(std::string(HSRI3D_SOURCE_DIR) + "/examples/a045.deck").decks.at(0);
@@ -35,7 +35,6 @@ TEST(ProcessMemory, ASecondRunReusesWhatTheFirstFreed) {
   const long faults = minor_faults() - before;
   EXPECT_EQ(second.points.back().time, first_end);
   EXPECT_LT(faults, 10) << "page faults of the second run";
-#endif
 }
 
 }  // namespace
