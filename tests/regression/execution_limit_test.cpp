@@ -34,7 +34,7 @@ TEST(ExecutionLimit, ALimitBelowTheRunsCostStopsItWithTable19sMessage) {
                         &limit),
             3)
       << last.text;
-  EXPECT_NEAR(t, last.time, 5e-5);  // printed to 4 decimals
+  EXPECT_NEAR(t, last.time, 5.1e-5);  // printed to 4 decimals: half a unit, and its rounding
   EXPECT_EQ(limit, 1.0);
   EXPECT_GE(used, limit);
   EXPECT_GT(last.time, 0.0);
