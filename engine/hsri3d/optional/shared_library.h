@@ -40,7 +40,6 @@ class SharedLibrary {
   void load(Function& f, const char* symbol_name) const {
     f = reinterpret_cast<Function>(symbol(symbol_name));
   }
-  const LibraryName& name() const { return name_; }
 
  private:
   SharedLibrary(void* handle, LibraryName name) : handle_(handle), name_(name) {}
