@@ -11,7 +11,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,20 +26,17 @@ std::string program() {
   return other && *other ? other : HSRI3D_BINARY;
 }
 
-// Runs the program with `args`, its output to /dev/null; false when it did not exit with 0.
-bool spawn_and_wait(const std::vector<std::string>& args) {
+// Runs `args` (the program first), its output to /dev/null; false when it did not exit with 0.
+bool spawn_and_wait(std::vector<std::string> args) {
   std::vector<char*> argv;
-  std::string path = program();
-  argv.push_back(path.data());
-  std::vector<std::string> copy = args;
-  for (auto& a : copy) argv.push_back(a.data());
+  for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
   posix_spawn_file_actions_addopen(&files, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&files, 2, "/dev/null", O_WRONLY, 0);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, path.c_str(), &files, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
   if (rc != 0) return false;
   int status = 0;
@@ -49,8 +45,9 @@ bool spawn_and_wait(const std::vector<std::string>& args) {
 }
 
 void BM_ProgramStart(benchmark::State& state) {
+  const std::string p = program();
   for (auto _ : state)
-    if (!spawn_and_wait({"--version"})) state.SkipWithError(("cannot run " + program()).c_str());
+    if (!spawn_and_wait({p, "--version"})) state.SkipWithError(("cannot run " + p).c_str());
 }
 BENCHMARK(BM_ProgramStart)->UseRealTime()->Unit(benchmark::kMillisecond);
 
@@ -58,9 +55,10 @@ void BM_ProgramRunSampleDeck(benchmark::State& state) {
   const std::string out = (std::filesystem::temp_directory_path() /
                            ("hsri3d_program_bench_" + std::to_string(getpid())))
                               .string();
+  const std::string p = program();
   for (auto _ : state)
-    if (!spawn_and_wait({"run", kSampleDeck, "-q", "-o", out, "--date", "1971-06-01"}))
-      state.SkipWithError(("cannot run " + program()).c_str());
+    if (!spawn_and_wait({p, "run", kSampleDeck, "-q", "-o", out, "--date", "1971-06-01"}))
+      state.SkipWithError(("cannot run " + p).c_str());
   std::filesystem::remove_all(out);
 }
 BENCHMARK(BM_ProgramRunSampleDeck)->UseRealTime()->Unit(benchmark::kMillisecond);

@@ -54,6 +54,11 @@ const PreparedStudy& prepared() {
   return p;
 }
 
+// A study's database and its WAL files, so that the next study starts anew.
+void remove_database(const fs::path& db) {
+  for (const char* ext : {"", "-wal", "-shm"}) fs::remove(db.string() + ext);
+}
+
 void BM_StudyOfTheSampleDeck(benchmark::State& state) {
   const PreparedStudy& p = prepared();
   const int jobs = static_cast<int>(state.range(0));
@@ -64,7 +69,7 @@ void BM_StudyOfTheSampleDeck(benchmark::State& state) {
   double cpu = 0.0, wall = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
-    for (const char* ext : {"", "-wal", "-shm"}) fs::remove(db.string() + ext);
+    remove_database(db);
     state.ResumeTiming();
     const double cpu0 = process_cpu_seconds();
     const auto wall0 = std::chrono::steady_clock::now();
@@ -93,7 +98,7 @@ void BM_StudySpeedUp(benchmark::State& state) {
   for (auto _ : state) {
     for (const int jobs : {1, 2}) {
       state.PauseTiming();
-      for (const char* ext : {"", "-wal", "-shm"}) fs::remove(db.string() + ext);
+      remove_database(db);
       state.ResumeTiming();
       RunnerOptions options;
       options.jobs = jobs;
