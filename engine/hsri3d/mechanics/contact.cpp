@@ -209,7 +209,12 @@ struct PairWrites {
 
 // One ellipsoid-surface pair (2.5.3)-(2.5.23): adds its force to QS, and writes what `w` says:
 // the memory this pair leaves to the next point (`next`), its share of the ellipsoid's force
-// and its warning, its interaction (`out`).
+// and its warning, its interaction (`out`). About 110 lines, on purpose: its stages (the bound,
+// the support point, the point's motion and surface coordinates, the law, the records) are
+// read against (2.5.3)-(2.5.23) in this order, each returns early for what a trial or an
+// established point does not need, and the later ones use nearly everything the earlier ones
+// found (delta, its rate, X, Y, the effectiveness, the law's result), which as functions would
+// take a dozen arguments each. The debug printouts, which stand alone, are functions.
 void add_pair_force(const Model& m, const ForceContext& ctx, PairWrites w,
                     const PlacedEllipsoid& pe, int k, const SurfacePlacement& s,
                     const InteractionMemory& mem, InteractionMemory& next, Vec12& QS,
