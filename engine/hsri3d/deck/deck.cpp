@@ -87,6 +87,20 @@ DeckSet compile_card_records(std::vector<CardRecord> cards, const std::string& n
   return set;
 }
 
+std::optional<Model> compile_deck_records(const std::vector<const CardRecord*>& cards,
+                                          const std::string& name, DiagnosticList& diagnostics) {
+  DeckCompiler compiler(diagnostics);
+  for (const CardRecord* card : cards) {
+    if (card->kind == CardKind::Standard && card->letter == 'Z') {
+      std::optional<Model> model = compiler.finish(*card);
+      if (model) model->source = name;
+      return model;
+    }
+    compiler.apply(*card);
+  }
+  return std::nullopt;
+}
+
 DeckSet read_deck_text(const std::string& text, const std::string& name,
                        const std::map<int, std::string>& units) {
   DiagnosticList diagnostics;

@@ -8,6 +8,7 @@
 // EXTENDED TO TMAX.", ...) come back with the decks.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,13 @@ DeckSet read_deck_text(const std::string& text, const std::string& name,
 // `diagnostics` (the caller throws).
 DeckSet compile_card_records(std::vector<CardRecord> cards, const std::string& name,
                              DiagnosticList& diagnostics);
+
+// The deck of `cards` (records of one deck, ended by its Z card; the ones after it are not read)
+// compiled as compile_card_records compiles it, without copying the records: a study's run is
+// its base's records with a few of them rewritten (study/variant.h). nullopt when the deck has
+// errors (they are in `diagnostics`) or no Z card.
+std::optional<Model> compile_deck_records(const std::vector<const CardRecord*>& cards,
+                                          const std::string& name, DiagnosticList& diagnostics);
 
 // One line describing a compiled deck (hsri3d check), units labelled.
 std::string deck_summary(const Model& model);

@@ -9,6 +9,9 @@
 // Frames (report 2.3): inertial e (I forward, J right, K down); torso e1, head e2, legs e3,
 // vehicle e4. A vector "_v" is in vehicle components, "_b" in the segment's own components,
 // otherwise inertial.
+//
+// Every struct compares member by member (operator==): two ways of building a Model, a deck and
+// its scenario or a study's run from its text and from the base's cards, are tested equal.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -43,6 +46,7 @@ struct SourceLocation {
   int line = 0;
   int column_begin = 0;
   int column_end = 0;
+  bool operator==(const SourceLocation&) const = default;
 };
 
 enum class Segment : int { Torso = 0, Head = 1, Legs = 2 };
@@ -67,6 +71,7 @@ struct SegmentProperties {
   Vec3 dimensions = Vec3::Zero();        // thickness t, length h, width w (in) when so given
   double lower_joint = 0.0;  // A field 6: torso rho3 (to hip), head rho2 (to neck), legs rho5
   double upper_joint = 0.0;  // A field 7: torso rho1 (to neck), head (to top), legs rho4 (to hip)
+  bool operator==(const SegmentProperties&) const = default;
 };
 
 // B card: contact ellipsoid fixed in a segment, axes parallel to the segment's (Fig. 9).
@@ -78,6 +83,7 @@ struct Ellipsoid {
   Vec3 center_b = Vec3::Zero();  // x_em, y_em, z_em
   Vec3 semiaxes = Vec3::Zero();  // a_m, b_m, c_m
   SourceLocation where;
+  bool operator==(const Ellipsoid&) const = default;
 };
 
 // The load-deflection law of 2.4 (2.4.11)-(2.4.12) for one feature.
@@ -88,6 +94,7 @@ struct LoadDeflectionLaw {
   double unloading_slope = 0.0;         // D, lb/in
   double damping_full_on = 1.0;         // delta_0: one inch (0.1 rad for angles)
   bool saturates() const { return fmax > 0.0; }
+  bool operator==(const LoadDeflectionLaw&) const = default;
 };
 
 // One time point of a contact surface's three corners, vehicle components (J special cards).
@@ -96,6 +103,7 @@ struct LoadDeflectionLaw {
 struct CornerKeyframe {
   double time = 0.0;
   std::array<Vec3, 3> corners_v{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  bool operator==(const CornerKeyframe&) const = default;
 };
 
 // J card: a parallelogram contact surface attached to the vehicle (2.5).
@@ -109,6 +117,7 @@ struct ContactSurface {
   double edge_constant = 0.5;             // lambda, 0 < lambda <= 0.5
   std::vector<CornerKeyframe> keyframes;  // ascending time, first at t = 0
   SourceLocation where;
+  bool operator==(const ContactSurface&) const = default;
 };
 
 // L and M cards: one belt segment (2.6). Index 0 left shoulder, 1 right shoulder,
@@ -122,6 +131,7 @@ struct BeltSegment {
   double slack = 0.0;      // Delta_n; negative preloads
   double tolerance = 0.0;  // M field 8, lb (injury)
   SourceLocation where;
+  bool operator==(const BeltSegment&) const = default;
 };
 inline const char* belt_name(int i) {
   static const char* names[] = {"LEFT SHOULDER", "RIGHT SHOULDER", "LEFT SEAT BELT",
@@ -137,6 +147,7 @@ struct JointProperties {
   double pitch_upper_stop_k = 0.0, pitch_upper_angle = 0.0;  // dtheta > upper angle
   double pitch_lower_stop_k = 0.0, pitch_lower_angle = 0.0;  // dtheta < -lower angle (D field 6)
   Vec3 damping = Vec3::Zero();  // yaw (C8), pitch (D7), roll (D8), in lb s/rad
+  bool operator==(const JointProperties&) const = default;
 };
 inline const char* joint_name(int j) { return j == 0 ? "NECK" : "HIP"; }
 
@@ -152,12 +163,14 @@ struct InitialConditions {
   Vec3 vehicle_velocity = Vec3::Zero();
   Vec3 vehicle_angles = Vec3::Zero();  // yaw, pitch, roll
   Vec3 vehicle_rates = Vec3::Zero();
+  bool operator==(const InitialConditions&) const = default;
 };
 
 // N cards: one vehicle acceleration table, piecewise linear. Values as the deck gives them
 // (g-units for tables 1-3, deg/s^2 for 4-6); ModelVehicle scales them.
 struct AccelerationTable {
   std::vector<std::pair<double, double>> points;  // (time, value), ascending time
+  bool operator==(const AccelerationTable&) const = default;
 };
 
 // P cards: a hexadecimal debug control word taking effect after its time (4.3).
@@ -166,6 +179,7 @@ struct DebugWord {
   std::uint32_t word = 0;
   // Level of switch s (1..16): two bits from the left.
   int level(int s) const { return static_cast<int>((word >> (2 * (16 - s))) & 3u); }
+  bool operator==(const DebugWord&) const = default;
 };
 
 // R and S cards (4.4).
@@ -183,6 +197,7 @@ struct IntegrationControls {
   int max_subdivisions = 10;                // S3, N_max
   double execution_time_limit_min = 0.0;    // S4, minutes; 0 = none
   std::array<double, 12> weights{};         // S special card, normalized to sum 1
+  bool operator==(const IntegrationControls&) const = default;
 };
 
 // T card.
@@ -193,6 +208,7 @@ struct RunSwitches {
   int summary_inhibition = 0;         // T4: 0..3
   bool initial_relative = false;      // T5 != 0
   bool energy = false;                // T6 != 0
+  bool operator==(const RunSwitches&) const = default;
 };
 
 // K card.
@@ -202,6 +218,7 @@ struct Designations {
   int chest = 0;         // ellipsoid number
   int knee = 0;          // ellipsoid number
   std::vector<int> forward_contacts;
+  bool operator==(const Designations&) const = default;
 };
 
 // X card (both forms) with the report's defaults.
@@ -227,6 +244,7 @@ struct InjuryTolerances {
   std::array<std::array<double, 3>, 2> angle_lower = kStiffTorsoAngleLower;
   std::array<std::array<double, 3>, 2> angle_upper = kStiffTorsoAngleUpper;
   bool angles_given = false;
+  bool operator==(const InjuryTolerances&) const = default;
 };
 
 // W card: ellipsoid-contact inhibition.
@@ -234,6 +252,7 @@ struct Inhibition {
   int ellipsoid = 0;
   int contact = 0;
   int mode = 0;  // <0 no interaction, >0 interaction without printing
+  bool operator==(const Inhibition&) const = default;
 };
 
 // Y card.
@@ -241,6 +260,7 @@ struct EventProbabilities {
   bool given = false;
   std::array<double, 3> p{0.0, 0.0, 0.0};
   std::array<std::string, 3> names;
+  bool operator==(const EventProbabilities&) const = default;
 };
 
 struct Model {
@@ -290,6 +310,7 @@ struct Model {
       if (w.ellipsoid == ellipsoid && w.contact == contact) return w.mode;
     return 0;
   }
+  bool operator==(const Model&) const = default;
 };
 
 inline double Model::effective_time_epsilon() const {

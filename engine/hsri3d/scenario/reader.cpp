@@ -107,20 +107,8 @@ int Reader::model_index(const Named& entry, const CardSpec& spec) {
   return 0;
 }
 
-int Reader::width(CardKind kind, int field) const {
-  for (const FieldLayout& l : card_layout(kind))
-    if (l.number == field) return l.end - l.begin + 1;
-  return 10;
-}
-
-std::optional<double> Reader::number(const FieldSpec& f, const YAML::Node& n,
-                                     const std::string& key) {
-  if (!n.IsScalar()) {
-    error(n, key, "expected a single value, found a " + std::string(n.IsMap() ? "map" : "list"),
-          f.meaning);
-    return std::nullopt;
-  }
-  const std::string text = n.Scalar();
+std::optional<double> field_value(const FieldSpec& f, const std::string& text,
+                                  std::string& problem) {
   // A value with a unit that may also be named (run.gravity: standard).
   if (*f.choices && *f.unit)
     for (const auto& [name, value] : field_choices(f))
@@ -135,24 +123,20 @@ std::optional<double> Reader::number(const FieldSpec& f, const YAML::Node& n,
     for (std::size_t i = 0; i < names.size(); ++i)
       list += (i ? (i + 1 == names.size() ? " or " : ", ") : "") + names[i];
     const std::string near = did_you_mean(text, names);
-    error(n, key,
-          "expected " + list + ", found \"" + text + "\"" +
-              (near.empty() ? "" : " (did you mean " + near + "?)"),
-          f.meaning);
+    problem = "expected " + list + ", found \"" + text + "\"" +
+              (near.empty() ? "" : " (did you mean " + near + "?)");
     return std::nullopt;
   }
-  std::string problem;
-  const auto v = parse_value_with_unit(text, problem);
+  std::string unparsed;
+  const auto v = parse_value_with_unit(text, unparsed);
   if (!v) {
-    error(n, key,
-          "expected a number" + std::string(*f.unit ? " with its unit" : "") + ", found \"" + text +
-              "\"",
-          f.meaning);
+    problem = "expected a number" + std::string(*f.unit ? " with its unit" : "") + ", found \"" +
+              text + "\"";
     return std::nullopt;
   }
   if (!*f.unit) {
     if (!v->unit.empty()) {
-      error(n, key, "expected a number without a unit, found \"" + text + "\"", f.meaning);
+      problem = "expected a number without a unit, found \"" + text + "\"";
       return std::nullopt;
     }
     return v->value;
@@ -160,16 +144,33 @@ std::optional<double> Reader::number(const FieldSpec& f, const YAML::Node& n,
   const Unit* card_unit = find_unit(f.unit);
   const Unit* given = find_unit(v->unit);
   if (v->unit.empty() || !given || std::string(given->quantity) != card_unit->quantity) {
-    error(n, key,
-          std::string("expected ") +
-              (std::string("aeiou").find(card_unit->quantity[0]) != std::string::npos ? "an "
-                                                                                      : "a ") +
-              card_unit->quantity + " in " + units_of_quantity(card_unit->quantity) + ", found \"" +
-              text + "\"" + (v->unit.empty() ? " without a unit" : ""),
-          f.meaning);
+    problem =
+        std::string("expected ") +
+        (std::string("aeiou").find(card_unit->quantity[0]) != std::string::npos ? "an " : "a ") +
+        card_unit->quantity + " in " + units_of_quantity(card_unit->quantity) + ", found \"" +
+        text + "\"" + (v->unit.empty() ? " without a unit" : "");
     return std::nullopt;
   }
   return convert_unit(v->value, *given, *card_unit);
+}
+
+int field_width(CardKind kind, int field) {
+  for (const FieldLayout& l : card_layout(kind))
+    if (l.number == field) return l.end - l.begin + 1;
+  return 10;
+}
+
+std::optional<double> Reader::number(const FieldSpec& f, const YAML::Node& n,
+                                     const std::string& key) {
+  if (!n.IsScalar()) {
+    error(n, key, "expected a single value, found a " + std::string(n.IsMap() ? "map" : "list"),
+          f.meaning);
+    return std::nullopt;
+  }
+  std::string problem;
+  const auto v = field_value(f, n.Scalar(), problem);
+  if (!v) error(n, key, problem, f.meaning);
+  return v;
 }
 
 std::optional<double> Reader::reference(const FieldSpec& f, const YAML::Node& n,
@@ -211,9 +212,9 @@ Reader::Fields Reader::fields(const CardSpec& spec, const YAML::Node& object,
           error(n, key, "expected a text, found a list or map", f.meaning);
         } else {
           text = n.Scalar();
-          if (static_cast<int>(text.size()) > width(spec.kind, f.number))
+          if (static_cast<int>(text.size()) > field_width(spec.kind, f.number))
             error(n, key,
-                  "a card field holds at most " + std::to_string(width(spec.kind, f.number)) +
+                  "a card field holds at most " + std::to_string(field_width(spec.kind, f.number)) +
                       " characters, found " + std::to_string(text.size()) + " (\"" + text + "\")",
                   f.meaning);
         }
@@ -492,6 +493,13 @@ DeckSet read_scenario_node(const YAML::Node& root, const std::string& name) {
   scenario::Reader reader(name, read);
   std::vector<CardRecord> cards = reader.read(root);
   return compile_scenario_cards(std::move(cards), read, name);
+}
+
+std::optional<std::string> card_field_columns(CardKind kind, const FieldSpec& field,
+                                              const std::string& text, std::string& problem) {
+  const auto v = scenario::field_value(field, text, problem);
+  if (!v) return std::nullopt;
+  return scenario::format_field(*v, scenario::field_width(kind, field.number));
 }
 
 std::string deck_from_scenario(const std::string& text, const std::string& name) {

@@ -33,6 +33,14 @@ bool present(const YAML::Node& n);
 // What a node holds, for "found ...": "nothing", "a map", "a list" or its text in quotes.
 std::string found_text(const YAML::Node& n);
 
+// The deck value of a field from a scenario value's text: converted to the unit of its card
+// field (a named choice to its number); nullopt, with the reader's message in `problem`, for a
+// text the field does not take. The field's columns hold format_field(value, field_width(...)).
+std::optional<double> field_value(const FieldSpec& f, const std::string& text,
+                                  std::string& problem);
+// The width (columns) of field `field` of a kind of card.
+int field_width(CardKind kind, int field);
+
 class Reader {
  public:
   Reader(std::string name, DiagnosticList& diagnostics)
@@ -87,12 +95,11 @@ class Reader {
                 const std::string& identity);
   CardRecord make(CardKind kind, char letter, Fields f, const YAML::Node& node,
                   const std::string& path);
-  int width(CardKind kind, int field) const;
   // The 1-based index of one of the report's names of the objects of `spec` (torso, head, legs
   // for the A card), 0 (reported with the limit its field 1 states in the table) for another.
   int model_index(const Named& entry, const CardSpec& spec);
   std::string field_text(CardKind kind, int field, double v) const {
-    return scenario::format_field(v, width(kind, field));
+    return scenario::format_field(v, field_width(kind, field));
   }
   // The card number of a named ellipsoid or contact: its `number` key, the number in a name
   // such as contact_7, or the lowest number no other name holds.

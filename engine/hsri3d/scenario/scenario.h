@@ -7,12 +7,14 @@
 // the table of card fields (deck/fields.h), so the same checks apply and the Models are equal.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "hsri3d/deck/card.h"
 #include "hsri3d/deck/deck.h"
 #include "hsri3d/deck/diagnostic.h"
+#include "hsri3d/deck/fields.h"
 
 namespace YAML {
 class Node;
@@ -40,6 +42,13 @@ DeckSet read_scenario_text(const std::string& text, const std::string& name);
 // The same from the scenario already parsed (a study sets its runs' values into one parsed copy
 // of its base instead of parsing each run's text, study/variant.h).
 DeckSet read_scenario_node(const YAML::Node& root, const std::string& name);
+
+// The columns of a card field of this kind of card for a scenario value's text, as the reader
+// writes them (the value converted to the field's unit and written into the field's width):
+// a study's runs rewrite the fields of its base's cards with them (study/variant.h). nullopt,
+// with the reader's message in `problem`, for a text the field does not take.
+std::optional<std::string> card_field_columns(CardKind kind, const FieldSpec& field,
+                                              const std::string& text, std::string& problem);
 
 // Reads a deck file or a scenario file, told apart by the content.
 DeckSet read_model_file(const std::string& path, const std::map<int, std::string>& units = {});

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "hsri3d/deck/deck.h"
+#include "hsri3d/deck/number.h"
 #include "hsri3d/scenario/naming.h"
 #include "hsri3d/scenario/scenario.h"
 #include "hsri3d/scenario/units.h"
@@ -75,12 +76,29 @@ YAML::Node node_at(const YAML::Node& root, const std::string& path, std::string&
   return cur;
 }
 
+// Field `field` of a record made from a scenario holding `columns`, as the reader makes it
+// (Reader::make through make_card_record: the card's line with the field's columns, each field
+// its columns and their number), the other fields and what the reader added kept.
+void rewrite_field(CardRecord& r, std::size_t field, const std::string& columns) {
+  CardField& f = r.fields[field];
+  const auto begin = static_cast<std::size_t>(f.column_begin - 1);
+  const auto width = static_cast<std::size_t>(f.column_end - f.column_begin + 1);
+  r.text.replace(begin, width, width, ' ');
+  r.text.replace(begin, std::min(width, columns.size()), columns, 0, width);
+  f.raw = r.text.substr(begin, width);
+  f.blank = f.raw.find_first_not_of(' ') == std::string::npos;
+  const ParsedNumber n = parse_card_number(f.raw);
+  f.value = n.value;
+  f.problem = n.problem;
+}
+
 }  // namespace
 
 StudyBase::StudyBase(Study& study) : name_(study.base_path) {
   if (!std::filesystem::is_regular_file(study.base_path))
     throw StudyError(study.base_where, "no such file: " + study.base_path);
   study.base_text = read_whole(study.base_path);
+  std::vector<CardRecord> cards;  // the base's records, as the scenario reader makes them
   try {
     if (looks_like_scenario(study.base_text)) {
       text_ = study.base_text;
@@ -88,10 +106,11 @@ StudyBase::StudyBase(Study& study) : name_(study.base_path) {
       const DeckSet set = read_deck_text(study.base_text, study.base_path);
       text_ = scenario_from_cards(set.cards, ScenarioUnits::Report);
     }
-    const DeckSet set = read_scenario_text(text_, name_);
+    DeckSet set = read_scenario_text(text_, name_);
     if (set.decks.empty()) throw StudyError(study.base_where, study.base_path + ": no run");
     base_model_ = set.decks.front();
     base_model_.scenario = text_;
+    cards = std::move(set.cards);
   } catch (const DeckError& e) {
     throw StudyError(study.base_where, "the base has errors:\n" + std::string(e.what()));
   }
@@ -158,6 +177,54 @@ StudyBase::StudyBase(Study& study) : name_(study.base_path) {
       throw StudyError(study.parameters[spans_[i].parameter].where,
                        "two parameters vary the same path");
   parameters_ = study.parameters;
+  find_targets(std::move(cards));
+}
+
+void StudyBase::find_targets(std::vector<CardRecord> cards) {
+  // One run only: the runs after the first take its values as their own (a run says only what
+  // it changes), which the records of the first do not show.
+  const auto decks = std::count_if(cards.begin(), cards.end(), [](const CardRecord& c) {
+    return c.kind == CardKind::Standard && c.letter == 'Z';
+  });
+  if (decks != 1) return;
+  std::vector<std::vector<FieldTarget>> targets(spans_.size());
+  for (std::size_t k = 0; k < spans_.size(); ++k) {
+    auto look = [&](const CardRecord& r, std::size_t card, int special) {
+      for (std::size_t f = 0; f < r.fields.size(); ++f)
+        if (r.fields[f].key == spans_[k].path) {
+          const CardSpec* spec = card_spec(r);
+          targets[k].push_back(
+              {card, special, f, spec ? spec->field(r.fields[f].number) : nullptr, 0});
+        }
+    };
+    for (std::size_t i = 0; i < cards.size(); ++i) {
+      look(cards[i], i, -1);
+      for (std::size_t j = 0; j < cards[i].special.size(); ++j)
+        look(cards[i].special[j], i, static_cast<int>(j));
+    }
+    if (targets[k].empty()) return;  // a name's number (ellipsoids.head.number), say
+    for (const FieldTarget& t : targets[k]) {
+      // A plain number: not a name (a reference or a text), not a choice that has no unit, not
+      // the field that selects its card's form.
+      const FieldSpec* f = t.spec;
+      if (!f || f->range == FieldRange::Text || *f->refers_to || (*f->choices && !*f->unit)) return;
+      if (f->number == 1 &&
+          *card_spec(t.special < 0 ? cards[t.card] : cards[t.card].special[t.special])->variant)
+        return;
+    }
+  }
+  std::vector<std::size_t> rewritten;
+  for (const auto& list : targets)
+    for (const FieldTarget& t : list) rewritten.push_back(t.card);
+  std::sort(rewritten.begin(), rewritten.end());
+  rewritten.erase(std::unique(rewritten.begin(), rewritten.end()), rewritten.end());
+  for (auto& list : targets)
+    for (FieldTarget& t : list)
+      t.copy = static_cast<std::size_t>(
+          std::lower_bound(rewritten.begin(), rewritten.end(), t.card) - rewritten.begin());
+  targets_ = std::move(targets);
+  target_cards_ = std::move(rewritten);
+  base_cards_ = std::move(cards);
 }
 
 std::string StudyBase::value_text(std::size_t parameter, double value) const {
@@ -229,43 +296,93 @@ Model StudyBase::model_for(const std::vector<double>& values) const {
   return m;
 }
 
-// The parsed base and, for each span, its node in it.
+// What a thread keeps of the base for its runs.
 struct StudyBase::Workspace::Parsed {
+  // The records' way: copies of the records the values rewrite, and the records of the deck
+  // as the compiler reads them (the base's, these copies in place of theirs).
+  std::vector<CardRecord> records;
+  std::vector<const CardRecord*> deck;
+  // The reader's way: the parsed base, made at the first run that goes that way, and the node
+  // of each span in it.
+  bool parsed = false;
   YAML::Node root;
   std::vector<YAML::Node> values;
+  std::size_t from_cards = 0, by_the_reader = 0;
 };
 
 StudyBase::Workspace::Workspace() = default;
 StudyBase::Workspace::~Workspace() = default;
 StudyBase::Workspace::Workspace(Workspace&&) noexcept = default;
 StudyBase::Workspace& StudyBase::Workspace::operator=(Workspace&&) noexcept = default;
+std::size_t StudyBase::Workspace::from_cards() const { return parsed_ ? parsed_->from_cards : 0; }
+std::size_t StudyBase::Workspace::by_the_reader() const {
+  return parsed_ ? parsed_->by_the_reader : 0;
+}
 
 StudyBase::Workspace StudyBase::workspace() const {
   Workspace w;
   w.parsed_ = std::make_unique<Workspace::Parsed>();
-  w.parsed_->root = YAML::Load(text_);  // parsed without error by the constructor
-  for (const Span& s : spans_) {
-    std::string problem;
-    w.parsed_->values.push_back(node_at(w.parsed_->root, s.path, problem));
-  }
+  Workspace::Parsed& p = *w.parsed_;
+  for (const std::size_t i : target_cards_) p.records.push_back(base_cards_[i]);
+  for (const CardRecord& c : base_cards_) p.deck.push_back(&c);
+  for (std::size_t j = 0; j < target_cards_.size(); ++j) p.deck[target_cards_[j]] = &p.records[j];
   return w;
+}
+
+std::optional<Model> StudyBase::model_from_cards(const std::vector<double>& values,
+                                                 Workspace& workspace) const {
+  Workspace::Parsed& p = *workspace.parsed_;
+  // Every run writes every target, so that a copy keeps no value of the run before.
+  for (std::size_t k = 0; k < spans_.size(); ++k) {
+    const std::string text = value_text(spans_[k].parameter, values[spans_[k].parameter]);
+    for (const FieldTarget& t : targets_[k]) {
+      CardRecord& top = p.records[t.copy];
+      CardRecord& r = t.special < 0 ? top : top.special[static_cast<std::size_t>(t.special)];
+      std::string problem;
+      const auto columns = card_field_columns(r.kind, *t.spec, text, problem);
+      if (!columns) return std::nullopt;
+      rewrite_field(r, t.field, *columns);
+    }
+  }
+  DiagnosticList diagnostics;
+  std::optional<Model> m = compile_deck_records(p.deck, name_, diagnostics);
+  if (!m || diagnostics.error_count() > 0) return std::nullopt;
+  ++p.from_cards;
+  return m;
+}
+
+Model StudyBase::model_from_nodes(const std::vector<double>& values, Workspace& workspace) const {
+  Workspace::Parsed& p = *workspace.parsed_;
+  ++p.by_the_reader;
+  if (!p.parsed) {
+    p.root = YAML::Load(text_);  // parsed without error by the constructor
+    for (const Span& s : spans_) {
+      std::string problem;
+      p.values.push_back(node_at(p.root, s.path, problem));
+    }
+    p.parsed = true;
+  }
+  // Each value as the text scenario_for writes in its place; the node keeps its place in the
+  // base (line and column), as the run's text would have it.
+  for (std::size_t k = 0; k < spans_.size(); ++k)
+    p.values[k] = value_text(spans_[k].parameter, values[spans_[k].parameter]);
+  Model m;
+  try {
+    DeckSet set = read_scenario_node(p.root, name_);
+    m = std::move(set.decks.front());
+  } catch (const DeckError& e) {
+    refuse(values, e);
+  }
+  return m;
 }
 
 Model StudyBase::model_for(const std::vector<double>& values, Workspace& workspace) const {
   if (!workspace.ready()) workspace = this->workspace();
   double amplitude = 1.0, time = 1.0;
   pulse_scales(values, amplitude, time);
-  // Each value as the text scenario_for writes in its place; the node keeps its place in the
-  // base (line and column), as the run's text would have it.
-  for (std::size_t k = 0; k < spans_.size(); ++k)
-    workspace.parsed_->values[k] = value_text(spans_[k].parameter, values[spans_[k].parameter]);
-  Model m;
-  try {
-    DeckSet set = read_scenario_node(workspace.parsed_->root, name_);
-    m = std::move(set.decks.front());
-  } catch (const DeckError& e) {
-    refuse(values, e);
-  }
+  std::optional<Model> from_cards;
+  if (!base_cards_.empty()) from_cards = model_from_cards(values, workspace);
+  Model m = from_cards ? std::move(*from_cards) : model_from_nodes(values, workspace);
   scale_pulses(m, amplitude, time);
   m.scenario = scenario_for(values);
   return m;
