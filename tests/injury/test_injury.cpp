@@ -2,6 +2,7 @@
 // injury_test_run.h.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -144,6 +145,39 @@ TEST(InjuryQuantities, ModernCriteria) {
       EXPECT_GT(c.value, 950.0);
     }
   EXPECT_TRUE(found);
+}
+
+// The modern criteria asked for by name (as a study asks for its responses'): those and no
+// other, each the very value (and window, definition, class) of the evaluation of all, the
+// report's checks made all the same; none asked, none made.
+TEST(InjuryQuantities, ModernCriteriaByName) {
+  const RunResult run = test_run();
+  const InjuryReport all = evaluate_injury(run);
+  ASSERT_EQ(all.modern.size(), 12u);  // 8 of the head and chest, 4 belt peaks
+  for (const auto& asked : std::vector<std::vector<std::string>>{
+           {"HIC36"},
+           {"CHEST 3 MS CLIP", "HIC15"},
+           {"HEAD ANGULAR ACCEL PEAK", "RIGHT SEAT BELT PEAK", "HEAD 3 MS CUMULATIVE"},
+           {}}) {
+    InjuryOptions o;
+    o.modern_criteria = asked;
+    const InjuryReport r = evaluate_injury(run, o);
+    ASSERT_EQ(r.modern.size(), asked.size());
+    for (const auto& c : r.modern) {
+      EXPECT_NE(std::find(asked.begin(), asked.end(), c.name), asked.end()) << c.name;
+      const auto same = std::find_if(all.modern.begin(), all.modern.end(),
+                                     [&](const auto& a) { return a.name == c.name; });
+      ASSERT_NE(same, all.modern.end()) << c.name;
+      EXPECT_EQ(c.value, same->value) << c.name;
+      EXPECT_EQ(c.t1, same->t1) << c.name;
+      EXPECT_EQ(c.t2, same->t2) << c.name;
+      EXPECT_EQ(c.definition, same->definition) << c.name;
+      EXPECT_EQ(c.cfc, same->cfc) << c.name;
+    }
+    const nlohmann::json j = injury_to_json(r), jall = injury_to_json(all);
+    EXPECT_EQ(j.at("checks"), jall.at("checks"));
+    EXPECT_EQ(j.at("severity_index"), jall.at("severity_index"));
+  }
 }
 
 TEST(InjuryQuantities, PrintPointBasisUsesTheStepsAtPrintTimes) {

@@ -9,6 +9,7 @@
 // pages are output/injury_pages.h.
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -87,6 +88,11 @@ struct InjuryOptions {
   double clip_duration = 0.003;  // s
   // Uniform step for filtering (s); 0: injury::uniform_step of each channel.
   double filter_step = 0.0;
+  // The modern criteria to evaluate, by the names they are reported under ("HIC15", "CHEST 3
+  // MS CLIP", "LEFT SHOULDER BELT PEAK"); nullopt: all. A study asks only for its responses'
+  // (HIC36 alone costs as much as a fifth of the run's simulation); the report's checks (page
+  // 4) are always made.
+  std::optional<std::vector<std::string>> modern_criteria;
   // Debug switch 16 level 2 (EXCES, Table 17): each tolerance test's index, weighting code,
   // tolerance and mode, then its time history (TIM, QT pairs). Optional.
   DebugOutput* debug = nullptr;

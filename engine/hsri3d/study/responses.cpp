@@ -65,6 +65,16 @@ bool needs_injury(const std::vector<Response>& responses) {
   return false;
 }
 
+InjuryOptions injury_options(const std::vector<Response>& responses) {
+  InjuryOptions o;
+  o.modern_criteria.emplace();
+  // A criterion's target is the name it is reported under (resolve_response); the names of page
+  // 4's quantities match no modern criterion.
+  for (const Response& r : responses)
+    if (r.kind == Response::Kind::Criterion) o.modern_criteria->push_back(r.target);
+  return o;
+}
+
 void resolve_response(Response& r, const Model& base) {
   using K = Response::Kind;
   switch (r.kind) {

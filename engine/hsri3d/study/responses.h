@@ -30,6 +30,8 @@ void resolve_response(Response& response, const Model& base);
 
 // Whether any response needs the injury evaluation (and so the integration steps).
 bool needs_injury(const std::vector<Response>& responses);
+// The injury evaluation the responses read: the modern criteria they name, no other.
+InjuryOptions injury_options(const std::vector<Response>& responses);
 
 // The responses' values of a finished run, in the order of `responses`; nullopt where a value
 // does not exist (a criterion the run did not reach, a time outside it).

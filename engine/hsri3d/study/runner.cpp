@@ -111,7 +111,7 @@ RunRecord execute_run(const PreparedStudy& prepared, const PlannedRun& run,
       rec.stop_time = result.stop_time;
     } else {
       std::optional<InjuryReport> report;
-      if (injury) report = evaluate_injury(result);
+      if (injury) report = evaluate_injury(result, injury_options(prepared.study.responses));
       rec.responses =
           evaluate_responses(prepared.study.responses, result, report ? &*report : nullptr);
     }
