@@ -34,6 +34,18 @@ void evaluate_modern_criteria(const RunResult& run, const InjuryOptions& opt, In
   const bool head_wanted = wanted(hic_name(hic_widths[0])) || wanted(hic_name(hic_widths[1])) ||
                            wanted("HEAD PEAK") || wanted(head_clip) || wanted(head_cumulative);
   const bool chest_wanted = wanted(chest_clip) || wanted(chest_cumulative);
+  // The 3 ms clips of a resultant: the level held continuously, and held in all, for D.
+  auto add_clips = [&](const Series& a, const std::string& clip, const std::string& cumulative,
+                       const std::string& def, int cfc) {
+    if (wanted(clip))
+      r.modern.push_back(
+          {clip, fmt::format("highest level exceeded continuously for {} ms; {}", dms, def), "G",
+           injury::clip_single(a, D), 0, 0, cfc});
+    if (wanted(cumulative))
+      r.modern.push_back({cumulative,
+                          fmt::format("highest level exceeded for a total of {} ms; {}", dms, def),
+                          "G", injury::clip_cumulative(a, D), 0, 0, cfc});
+  };
 
   // Modern criteria, on the integrator's steps when recorded. Each channel is filtered only
   // when a criterion that is wanted reads it.
@@ -60,16 +72,7 @@ void evaluate_modern_criteria(const RunResult& run, const InjuryOptions& opt, In
       r.modern.push_back(
           {"HEAD PEAK", "max a; " + headdef, "G", hp.value, hp.time, hp.time, opt.head_cfc});
     }
-    if (wanted(head_clip))
-      r.modern.push_back(
-          {head_clip,
-           fmt::format("highest level exceeded continuously for {} ms; {}", dms, headdef), "G",
-           injury::clip_single(head, D), 0, 0, opt.head_cfc});
-    if (wanted(head_cumulative))
-      r.modern.push_back(
-          {head_cumulative,
-           fmt::format("highest level exceeded for a total of {} ms; {}", dms, headdef), "G",
-           injury::clip_cumulative(head, D), 0, 0, opt.head_cfc});
+    add_clips(head, head_clip, head_cumulative, headdef, opt.head_cfc);
   }
   if (chest_wanted) {
     const Series chest = resultant(
@@ -77,16 +80,7 @@ void evaluate_modern_criteria(const RunResult& run, const InjuryOptions& opt, In
         step);
     const std::string cc = opt.chest_cfc ? fmt::format("CFC {}", opt.chest_cfc) : "unfiltered";
     const std::string chestdef = "a = resultant torso c.g. acceleration (g, kinematic), " + cc;
-    if (wanted(chest_clip))
-      r.modern.push_back(
-          {chest_clip,
-           fmt::format("highest level exceeded continuously for {} ms; {}", dms, chestdef), "G",
-           injury::clip_single(chest, D), 0, 0, opt.chest_cfc});
-    if (wanted(chest_cumulative))
-      r.modern.push_back(
-          {chest_cumulative,
-           fmt::format("highest level exceeded for a total of {} ms; {}", dms, chestdef), "G",
-           injury::clip_cumulative(chest, D), 0, 0, opt.chest_cfc});
+    add_clips(chest, chest_clip, chest_cumulative, chestdef, opt.chest_cfc);
   }
   // Rotational: the resultant of the head angular acceleration (not the Euler pitch
   // acceleration of page 4), the quantity that rotational brain-injury criteria use.
