@@ -376,15 +376,10 @@ void Reader::check_keys(const YAML::Node& node, const std::string& path,
   if (!node.IsMap()) return;
   // A key may be one of the report's names and a name the scenario chooses at once
   // (vehicle.pulses.x: the U card's x.multiplier and the N cards' *.points).
-  std::vector<std::vector<std::string>> allowed;
-  std::vector<std::string> all;
-  for (const std::string& p : patterns) {
-    allowed.push_back(scenario::keys_under(p));
-    for (const std::string& k : allowed.back())
-      if (k != "*" && std::find(all.begin(), all.end(), k) == all.end()) all.push_back(k);
-  }
+  std::vector<const std::vector<std::string>*> allowed;
+  for (const std::string& p : patterns) allowed.push_back(&keys_under_(p));
   bool any_keys = false;
-  for (const auto& a : allowed) any_keys = any_keys || !a.empty();
+  for (const auto* a : allowed) any_keys = any_keys || !a->empty();
   if (!any_keys) {
     error(node, path, "expected a single value, found a map");
     return;
@@ -402,11 +397,16 @@ void Reader::check_keys(const YAML::Node& node, const std::string& path,
     }
     std::vector<std::string> next;
     for (std::size_t i = 0; i < patterns.size(); ++i) {
-      const auto& a = allowed[i];
+      const auto& a = *allowed[i];
       if (std::find(a.begin(), a.end(), key) != a.end()) next.push_back(join(patterns[i], key));
       if (std::find(a.begin(), a.end(), "*") != a.end()) next.push_back(join(patterns[i], "*"));
     }
     if (next.empty()) {
+      // Every key the patterns allow, for "did you mean" (only for an unknown key).
+      std::vector<std::string> all;
+      for (const auto* a : allowed)
+        for (const std::string& k : *a)
+          if (k != "*" && std::find(all.begin(), all.end(), k) == all.end()) all.push_back(k);
       const std::string near = did_you_mean(key, all);
       error(it->first, child,
             "unknown key" + (near.empty() ? "" : " (did you mean " + near + "?)"));

@@ -23,6 +23,7 @@
 #include "hsri3d/deck/diagnostic.h"
 #include "hsri3d/deck/fields.h"
 #include "hsri3d/scenario/deck_format.h"
+#include "hsri3d/scenario/schema_keys.h"
 
 namespace hsri3d::scenario {
 
@@ -125,6 +126,7 @@ class Reader {
   std::map<std::string, std::map<int, std::string>> last_;  // identity -> field -> columns
   std::map<std::string, int> ellipsoid_numbers_, contact_numbers_;
   std::map<std::string, std::string> a_variant_;
+  KeysUnder keys_under_;  // the keys under each pattern, for check_keys
 };
 
 }  // namespace hsri3d::scenario

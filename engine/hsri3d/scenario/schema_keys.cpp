@@ -150,6 +150,12 @@ std::vector<std::string> keys_under(const std::string& pattern) {
   return out;
 }
 
+const std::vector<std::string>& KeysUnder::operator()(const std::string& pattern) {
+  auto it = known_.find(pattern);
+  if (it == known_.end()) it = known_.emplace(pattern, keys_under(pattern)).first;
+  return it->second;
+}
+
 std::optional<std::size_t> fixed_length(const std::string& pattern) {
   std::string p =
       pattern.rfind("runs[]", 0) == 0 ? pattern.substr(pattern.size() > 7 ? 7 : 6) : pattern;

@@ -4,6 +4,7 @@
 // (ellipsoids.*.center), "[]" for a list item. The reader checks every key against them (unknown
 // keys, with "did you mean"); the JSON Schema and docs/scenario.md are written from them.
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,17 @@ const std::vector<KeyPattern>& deck_key_patterns();
 
 // The keys that may stand directly under `pattern` ("" for the top of the scenario).
 std::vector<std::string> keys_under(const std::string& pattern);
+
+// keys_under remembered per pattern: a scenario's maps of one kind (its 25 contact surfaces,
+// its corners) share their pattern, and keys_under goes through every key of the table. For one
+// reading or writing of a scenario (one thread); a list stays where it is while others are added.
+class KeysUnder {
+ public:
+  const std::vector<std::string>& operator()(const std::string& pattern);
+
+ private:
+  std::map<std::string, std::vector<std::string>, std::less<>> known_;
+};
 
 // The length a list at `pattern` must have (3 for vectors), or nullopt when any.
 std::optional<std::size_t> fixed_length(const std::string& pattern);

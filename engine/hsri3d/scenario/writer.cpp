@@ -376,24 +376,37 @@ void Writer::deck(const std::vector<const CardRecord*>& cards, Tree& out, bool f
 
 // Puts the keys of every map in the order of the key patterns (the table's order), whatever the
 // order of the deck's cards: a deck and the deck written from its scenario give one scenario.
-void canonical_order(Tree& t, const std::string& pattern) {
+void canonical_order(Tree& t, const std::string& pattern, scenario::KeysUnder& keys_under) {
   if (t.kind == Tree::Kind::List) {
-    for (Tree& i : t.list) canonical_order(i, pattern + "[]");
+    const std::string item = pattern + "[]";
+    for (Tree& i : t.list) canonical_order(i, item, keys_under);
     return;
   }
   if (t.kind != Tree::Kind::Map) return;
-  const std::vector<std::string> order = scenario::keys_under(pattern);
-  auto rank = [&](const std::string& key) {
-    auto it = std::find(order.begin(), order.end(), key);
-    if (it == order.end()) it = std::find(order.begin(), order.end(), "*");
-    return it - order.begin();
-  };
-  std::stable_sort(t.map.begin(), t.map.end(),
-                   [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
-  for (auto& [key, child] : t.map) {
-    const bool named = std::find(order.begin(), order.end(), key) != order.end();
-    canonical_order(child, (pattern.empty() ? "" : pattern + ".") + (named ? key : "*"));
+  const std::vector<std::string>& order = keys_under(pattern);
+  // Each key's place in the order (a name the scenario chooses takes the place of "*"), found
+  // once; a stable sort by it.
+  const auto star = std::find(order.begin(), order.end(), "*") - order.begin();
+  std::vector<std::pair<std::ptrdiff_t, std::size_t>> ranked;  // (place, index in the map)
+  std::vector<bool> named(t.map.size());
+  for (std::size_t i = 0; i < t.map.size(); ++i) {
+    const auto place = std::find(order.begin(), order.end(), t.map[i].first) - order.begin();
+    named[i] = place < static_cast<std::ptrdiff_t>(order.size());
+    ranked.emplace_back(named[i] ? place : star, i);
   }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::pair<std::string, Tree>> sorted;
+  sorted.reserve(t.map.size());
+  std::vector<bool> sorted_named;
+  for (const auto& [place, i] : ranked) {
+    sorted.push_back(std::move(t.map[i]));
+    sorted_named.push_back(named[i]);
+  }
+  t.map = std::move(sorted);
+  const std::string prefix = pattern.empty() ? "" : pattern + ".";
+  for (std::size_t i = 0; i < t.map.size(); ++i)
+    canonical_order(t.map[i].second, prefix + (sorted_named[i] ? t.map[i].first : "*"), keys_under);
 }
 
 }  // namespace
@@ -416,6 +429,7 @@ bool looks_like_scenario(const std::string& text) {
 
 std::string scenario_from_cards(const std::vector<CardRecord>& cards, ScenarioUnits units) {
   Writer writer(units);
+  scenario::KeysUnder keys_under;
   Tree root;
   scenario::set_path(root, kScenarioKey, std::to_string(kScenarioVersion));
   scenario::set_path(root, "units", units == ScenarioUnits::SI ? "si" : "report");
@@ -425,7 +439,7 @@ std::string scenario_from_cards(const std::vector<CardRecord>& cards, ScenarioUn
     if (c.kind == CardKind::Standard && c.letter == 'Z') {
       Tree t;
       writer.deck(deck, t, decks == 0);
-      canonical_order(t, decks == 0 ? "" : "runs[]");
+      canonical_order(t, decks == 0 ? "" : "runs[]", keys_under);
       if (decks == 0) {
         for (auto& kv : t.map) root.map.push_back(std::move(kv));
       } else {
