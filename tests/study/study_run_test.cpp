@@ -286,3 +286,30 @@ TEST(Example, TheSampleStudyReadsAndEveryRunsModelIsAcceptable) {
   EXPECT_EQ(p.study.responses[4].unit, "LB");
   EXPECT_NO_THROW(check_runs(p, p.runs, 2));
 }
+
+namespace {
+
+// Every connection that writes a study's database, the one that made it and the one a resumed
+// study opens, logs ahead (WAL) and syncs the log only at checkpoints (synchronous NORMAL, 1):
+// a commit then survives the program being killed (docs/studies.md), and a run's commit costs
+// no sync of the disk.
+TEST(StudyDatabase, WritingConnectionsLogAheadAndSyncAtCheckpoints) {
+  const auto dir = test::fresh_folder("database_settings");
+  const PreparedStudy p = prepare_study(
+      read_study_text(test::sample_study("  k: {path: contacts.seat_cushion.k1}\n",
+                                         "{type: cases, cases: [{k: 200}, {k: 300}]}"),
+                      (dir / "s.yaml").string()));
+  const std::string path = (dir / "s.sqlite").string();
+  {
+    const Database made = Database::for_study(path, p.study, p.runs, Shard{});
+    EXPECT_EQ(made.setting("journal_mode"), "wal");
+    EXPECT_EQ(made.setting("synchronous"), "1");
+  }
+  const Database resumed = Database::for_study(path, p.study, p.runs, Shard{});
+  EXPECT_EQ(resumed.setting("journal_mode"), "wal");
+  EXPECT_EQ(resumed.setting("synchronous"), "1");
+  // A connection that only reads keeps SQLite's default (FULL, 2): it writes nothing.
+  EXPECT_EQ(Database::open(path, false).setting("synchronous"), "2");
+}
+
+}  // namespace

@@ -81,6 +81,10 @@ class Statement {
   sqlite3_stmt* s_ = nullptr;
 };
 
+// NORMAL: in WAL mode a commit survives the program being killed (the log is in the file
+// system); only a power cut may lose the last commits, never corrupt the file.
+constexpr const char* kSynchronous = "PRAGMA synchronous = NORMAL";
+
 sqlite3* open_file(const std::string& path, int flags) {
   sqlite3* db = nullptr;
   if (sqlite3_open_v2(path.c_str(), &db, flags, nullptr) != SQLITE_OK) {
@@ -153,14 +157,16 @@ Database Database::open(const std::string& path, bool writable) {
   } catch (const StudyError&) {
     throw StudyError(path + ": not a study database of hsri3d (" + kDatabaseFormat + ")");
   }
+  // A connection's own setting (the file keeps only the journal mode): without it each run's
+  // commit synced the log to the disk (SQLite's default, FULL), 60 syncs of 1-30 ms here for a
+  // 96-run study, on the thread that writes the database.
+  if (writable) db.exec(kSynchronous);
   return db;
 }
 
 void Database::create_schema(const StudyInfo& info) {
   exec("PRAGMA journal_mode = WAL");
-  // NORMAL: in WAL mode a commit survives the program being killed (the log is in the file
-  // system); only a power cut may lose the last commits, never corrupt the file.
-  exec("PRAGMA synchronous = NORMAL");
+  exec(kSynchronous);
   exec(R"(BEGIN;
 CREATE TABLE study (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE parameters (position INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE,
@@ -440,6 +446,11 @@ void Database::merge_from(const Database& other) {
     throw;
   }
   exec("DETACH DATABASE other");
+}
+
+std::string Database::setting(const std::string& pragma) const {
+  Statement s(db_, "PRAGMA " + pragma);
+  return s.step() ? s.text(0) : std::string();
 }
 
 bool Database::integrity_ok() const {

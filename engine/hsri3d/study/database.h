@@ -89,6 +89,8 @@ class Database {
   // transaction; a run both hold is an error naming it.
   void merge_from(const Database& other);
   bool integrity_ok() const;  // PRAGMA integrity_check
+  // A PRAGMA's value on this connection ("journal_mode" -> "wal", "synchronous" -> "1").
+  std::string setting(const std::string& pragma) const;
 
   void exec(const std::string& sql) const;
 
