@@ -157,7 +157,7 @@ void study_merge(const std::string& out, const std::vector<std::string>& inputs)
     {
       Database db = Database::create(temp, merged);
       for (const Database& d : in) db.merge_from(d);
-      db.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+      db.seal();
       if (db.planned_count() != merged.runs_total)
         std::cerr << out << ": " << db.planned_count() << " of the study's " << merged.runs_total
                   << " runs are in the inputs (shards missing)\n";

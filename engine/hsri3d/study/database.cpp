@@ -2,8 +2,10 @@
 
 #include "hsri3d/study/database.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -165,8 +167,8 @@ Database Database::open(const std::string& path, bool writable) {
 }
 
 void Database::create_schema(const StudyInfo& info) {
+  exec("PRAGMA synchronous = OFF");  // until seal()
   exec("PRAGMA journal_mode = WAL");
-  exec(kSynchronous);
   exec(R"(BEGIN;
 CREATE TABLE study (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE parameters (position INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE,
@@ -236,6 +238,16 @@ COMMIT;)");
   exec("COMMIT");
 }
 
+void Database::seal() const {
+  // The log folded into the file (the -wal file keeps the temporary name), then the file synced
+  // once: a file renamed to a database's name is whole on the disk, even after a power cut.
+  exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  const int fd = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
+  const bool synced = fd >= 0 && ::fsync(fd) == 0;
+  if (fd >= 0) ::close(fd);
+  if (!synced) throw StudyError(path_ + ": cannot sync the database to the disk");
+}
+
 Database Database::create(const std::string& path, const StudyInfo& info) {
   Database db(path, open_file(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE));
   db.create_schema(info);
@@ -296,8 +308,7 @@ Database Database::for_study(const std::string& path, const Study& study,
         dv.bind(1, r.number).bind(2, study.parameters[j].name).bind(3, r.values[j]).run();
     }
     db.exec("COMMIT");
-    // Folds the log into the file before the rename (the -wal file keeps its temporary name).
-    db.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+    db.seal();
   }
   std::filesystem::remove(temp + "-wal");
   std::filesystem::remove(temp + "-shm");

@@ -69,8 +69,12 @@ class Database {
   // does not exist, else opened and checked to be of this study and shard (StudyError when not).
   static Database for_study(const std::string& path, const Study& study,
                             const std::vector<PlannedRun>& all_runs, Shard shard);
-  // Creates an empty database with the schema and these study rows (merge).
+  // Creates an empty database with the schema and these study rows, at a temporary name that is
+  // renamed once the file is whole (for_study, merge). Until then nothing is synced to the disk
+  // (synchronous OFF: a file that is not whole is never renamed, and is made again); seal()
+  // folds the log into the file and syncs it once, before the rename.
   static Database create(const std::string& path, const StudyInfo& info);
+  void seal() const;
 
   Database(Database&&) noexcept;
   Database& operator=(Database&&) noexcept;
@@ -96,7 +100,7 @@ class Database {
 
  private:
   explicit Database(std::string path, sqlite3* db) : path_(std::move(path)), db_(db) {}
-  void create_schema(const StudyInfo& info);
+  void create_schema(const StudyInfo& info);  // with synchronous OFF
   std::string path_;
   sqlite3* db_ = nullptr;
 };
