@@ -231,6 +231,48 @@ TEST(Contact, CornerMotionIsPiecewiseLinearWithRampedRates) {
   EXPECT_NEAR(rate[0].x(), 0.0, 1e-12);
 }
 
+// A vehicle that does not rotate keeps its frame bit for bit, so a placement made at one time is
+// moved to another (move_surfaces): the same numbers, to the bit, as a placement made anew, for
+// a surface fixed in the vehicle and for one whose corners move (placed anew).
+TEST(Contact, SurfacesMovedWithTheVehicleAreThosePlacedAnew) {
+  Model m = floor_model(Vec3::Zero());
+  m.initial.vehicle_velocity = Vec3(536.1, 0, 0);
+  m.acceleration_tables[0].points = {{0, 0}, {0.01, -30}, {0.1, -20}, {0.2, 0}};
+  auto& moving = m.contacts[1];
+  moving = m.contacts[0];
+  moving.number = 2;
+  CornerKeyframe later = moving.keyframes.front();
+  later.time = 0.05;
+  for (auto& p : later.corners_v) p += Vec3(2, 0, -1);
+  moving.keyframes.push_back(later);
+  const VehicleMotion vm(m);
+  const VehicleState v0 = vm.at(0.013), v1 = vm.at(0.0371);
+  ASSERT_EQ(v0.frame.A, v1.frame.A);
+  ASSERT_NE(v0.position, v1.position);
+  SurfacePlacements moved, anew;
+  place_surfaces(m, v0, 0.013, moved);
+  move_surfaces(m, v1, 0.0371, moved);
+  place_surfaces(m, v1, 0.0371, anew);
+  for (int k : {0, 1}) {
+    const SurfacePlacement &a = moved[k], &b = anew[k];
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(a.corners[i], b.corners[i]) << k;
+      EXPECT_EQ(a.corner_rates_v[i], b.corner_rates_v[i]) << k;
+    }
+    EXPECT_EQ(a.normal, b.normal);
+    EXPECT_EQ(a.edge1, b.edge1);
+    EXPECT_EQ(a.edge2, b.edge2);
+    EXPECT_EQ(a.g11, b.g11);
+    EXPECT_EQ(a.g12, b.g12);
+    EXPECT_EQ(a.g22, b.g22);
+    EXPECT_EQ(a.inverse_det, b.inverse_det);
+    EXPECT_EQ(a.side1, b.side1);
+    EXPECT_EQ(a.corners_move, b.corners_move);
+  }
+  EXPECT_TRUE(anew[1].corners_move);
+  EXPECT_NE(anew[1].corners[0], anew[0].corners[0]);  // the moving one has moved
+}
+
 TEST(Belt, StretchedSegmentHandComputed) {
   // Anchor at the vehicle origin, attachment at the torso c.g.; the belt was 9 in long at t = 0
   // and is 10 in now with slack 0.5: delta = 10 - 9 - 0.5 = 0.5 in, rate 2 in/s, damping

@@ -90,6 +90,22 @@ void place_surfaces(const Model& m, const VehicleState& v, double t, SurfacePlac
     if (m.contacts[k].present) placed[k] = place_surface(m.contacts[k], v, t);
 }
 
+void move_surfaces(const Model& m, const VehicleState& v, double t, SurfacePlacements& placed) {
+  for (int k = 0; k < kMaxContacts; ++k) {
+    const ContactSurface& c = m.contacts[k];
+    if (!c.present) continue;
+    if (c.keyframes.size() > 1) {
+      placed[k] = place_surface(c, v, t);
+      continue;
+    }
+    // One time point (or none): corner_motion's corners at every time, rates zero; the plane's
+    // normal, edges and metric follow from them and the vehicle's frame, which is the same.
+    for (int i = 0; i < 3; ++i)
+      placed[k].corners[i] =
+          v.point(c.keyframes.empty() ? Vec3::Zero().eval() : c.keyframes.front().corners_v[i]);
+  }
+}
+
 void add_contact_forces(const Model& m, const ForceContext& ctx, const InteractionMemories& last,
                         InteractionMemories& next, Vec12& Q, ContactOutcome& out) {
   const ContactPairs pairs = ContactPairs::of(m);

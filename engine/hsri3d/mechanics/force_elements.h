@@ -100,6 +100,11 @@ using InteractionMemories = std::vector<InteractionMemory>;
 // Every present contact surface placed at the vehicle state (index = contact number - 1).
 using SurfacePlacements = std::array<SurfacePlacement, kMaxContacts>;
 void place_surfaces(const Model& m, const VehicleState& v, double t, SurfacePlacements& placed);
+// The same placements when `placed` holds those of a vehicle state whose frame (orientation) is
+// bit for bit that of `v` (a vehicle that does not rotate, as in most sled tests): a surface whose
+// corners do not move in the vehicle keeps its plane and has only its corners placed again; a
+// moving one is placed anew. The numbers of place_surfaces, for a quarter of its work.
+void move_surfaces(const Model& m, const VehicleState& v, double t, SurfacePlacements& placed);
 
 struct ContactOutcome {
   // Every pair with deflection > 0, when the evaluation lists them (ctx.list_interactions);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 
 #include "hsri3d/model/run_error.h"
 
@@ -115,8 +116,17 @@ Vec12 ThreeSegmentOccupant::initial_zd() const {
 
 const VehicleState& ThreeSegmentOccupant::vehicle_at(double t, OccupantWorkspace& ws) const {
   if (!(t == ws.placed_time)) {
-    ws.placed_vehicle = vehicle_.at(t);
-    place_surfaces(model_, ws.placed_vehicle, t, ws.placed);
+    const VehicleState v = vehicle_.at(t);
+    // Placed before at a vehicle state of the same frame, bit for bit (a vehicle that does not
+    // rotate): only the corners move.
+    const bool same_frame =
+        !std::isnan(ws.placed_time) &&
+        std::memcmp(v.frame.A.data(), ws.placed_vehicle.frame.A.data(), sizeof(double) * 9) == 0;
+    ws.placed_vehicle = v;
+    if (same_frame)
+      move_surfaces(model_, ws.placed_vehicle, t, ws.placed);
+    else
+      place_surfaces(model_, ws.placed_vehicle, t, ws.placed);
     ws.placed_time = t;
   }
   return ws.placed_vehicle;
