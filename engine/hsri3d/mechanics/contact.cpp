@@ -98,11 +98,12 @@ void move_surfaces(const Model& m, const VehicleState& v, double t, SurfacePlace
       placed[k] = place_surface(c, v, t);
       continue;
     }
-    // One time point (or none): corner_motion's corners at every time, rates zero; the plane's
-    // normal, edges and metric follow from them and the vehicle's frame, which is the same.
-    for (int i = 0; i < 3; ++i)
-      placed[k].corners[i] =
-          v.point(c.keyframes.empty() ? Vec3::Zero().eval() : c.keyframes.front().corners_v[i]);
+    // One time point (or none): the same corners in the vehicle at every time, rates zero; the
+    // plane's normal, edges and metric follow from them and the vehicle's frame, which is the
+    // same. Only the corners' inertial places move with the vehicle.
+    std::array<Vec3, 3> corners_v, rates_v;
+    corner_motion(c, t, corners_v, rates_v);
+    for (int i = 0; i < 3; ++i) placed[k].corners[i] = v.point(corners_v[i]);
   }
 }
 

@@ -398,15 +398,12 @@ void canonical_order(Tree& t, const std::string& pattern, scenario::KeysUnder& k
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::pair<std::string, Tree>> sorted;
   sorted.reserve(t.map.size());
-  std::vector<bool> sorted_named;
-  for (const auto& [place, i] : ranked) {
-    sorted.push_back(std::move(t.map[i]));
-    sorted_named.push_back(named[i]);
-  }
+  for (const auto& [place, i] : ranked) sorted.push_back(std::move(t.map[i]));
   t.map = std::move(sorted);
   const std::string prefix = pattern.empty() ? "" : pattern + ".";
-  for (std::size_t i = 0; i < t.map.size(); ++i)
-    canonical_order(t.map[i].second, prefix + (sorted_named[i] ? t.map[i].first : "*"), keys_under);
+  for (std::size_t j = 0; j < t.map.size(); ++j)
+    canonical_order(t.map[j].second, prefix + (named[ranked[j].second] ? t.map[j].first : "*"),
+                    keys_under);
 }
 
 }  // namespace

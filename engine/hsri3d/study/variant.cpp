@@ -189,29 +189,26 @@ void StudyBase::find_targets(std::vector<CardRecord> cards) {
   if (decks != 1) return;
   std::vector<std::vector<FieldTarget>> targets(spans_.size());
   for (std::size_t k = 0; k < spans_.size(); ++k) {
+    // A plain number: not a name (a reference or a text), not a choice that has no unit, not
+    // the field that selects its card's form.
+    bool plain = true;
     auto look = [&](const CardRecord& r, std::size_t card, int special) {
-      for (std::size_t f = 0; f < r.fields.size(); ++f)
-        if (r.fields[f].key == spans_[k].path) {
-          const CardSpec* spec = card_spec(r);
-          targets[k].push_back(
-              {card, special, f, spec ? spec->field(r.fields[f].number) : nullptr, 0});
-        }
+      for (std::size_t f = 0; f < r.fields.size(); ++f) {
+        if (r.fields[f].key != spans_[k].path) continue;
+        const CardSpec* spec = card_spec(r);
+        const FieldSpec* fs = spec ? spec->field(r.fields[f].number) : nullptr;
+        plain = plain && fs && fs->range != FieldRange::Text && !*fs->refers_to &&
+                !(*fs->choices && !*fs->unit) && !(fs->number == 1 && *spec->variant);
+        targets[k].push_back({card, special, f, fs, 0});
+      }
     };
     for (std::size_t i = 0; i < cards.size(); ++i) {
       look(cards[i], i, -1);
       for (std::size_t j = 0; j < cards[i].special.size(); ++j)
         look(cards[i].special[j], i, static_cast<int>(j));
     }
-    if (targets[k].empty()) return;  // a name's number (ellipsoids.head.number), say
-    for (const FieldTarget& t : targets[k]) {
-      // A plain number: not a name (a reference or a text), not a choice that has no unit, not
-      // the field that selects its card's form.
-      const FieldSpec* f = t.spec;
-      if (!f || f->range == FieldRange::Text || *f->refers_to || (*f->choices && !*f->unit)) return;
-      if (f->number == 1 &&
-          *card_spec(t.special < 0 ? cards[t.card] : cards[t.card].special[t.special])->variant)
-        return;
-    }
+    // None: a name's number (ellipsoids.head.number), say.
+    if (targets[k].empty() || !plain) return;
   }
   std::vector<std::size_t> rewritten;
   for (const auto& list : targets)
