@@ -8,6 +8,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -179,6 +180,54 @@ TEST(BlowUp, TheCheckNamesTheFirstQuantityThatIsNotFinite) {
     EXPECT_EQ(e.quantity(), "GENERALIZED ACCELERATION(5)");
   }
   EXPECT_NO_THROW(require_finite_accelerations(0.02, zero, zero, zero, zero, zero, zero));
+}
+
+TEST(BlowUp, TheCheckOfAStepThatPassesSeesWhatTheNamingCheckSees) {
+  // A step is first checked without names (a sum of v * 0 over its values) and looked at again
+  // with names only when that sum is not 0. The extremes of the finite numbers pass it ...
+  const VecX zero = VecX::Zero(12);
+  StepSample s;
+  s.chest_force = std::numeric_limits<double>::max();
+  s.belt_force[1] = -std::numeric_limits<double>::max();
+  s.head_acceleration.x() = std::numeric_limits<double>::denorm_min();
+  s.ellipsoid_force[3] = -0.0;
+  PrintPoint p;
+  p.interactions.push_back({});
+  p.interactions[0].normal.z() = std::numeric_limits<double>::max();
+  p.energy.rotational[2] = std::numeric_limits<double>::lowest();
+  EXPECT_NO_THROW(require_finite_step(0.01, zero, zero, zero, s, &p));
+  // ... and each kind of number that is not finite fails it, wherever it is: in an interaction
+  // (its values are checked in a loop of their own), in the last value of a print point (the
+  // legs' rotational energy), in the first of a step (the time); the name is the naming
+  // check's.
+  for (const double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()}) {
+    PrintPoint q = p;
+    q.interactions[0].ellipsoid = 3;
+    q.interactions[0].contact = 7;
+    q.interactions[0].normal.z() = bad;
+    try {
+      require_finite_step(0.01, zero, zero, zero, s, &q);
+      ADD_FAILURE() << "no error for " << bad;
+    } catch (const NonFiniteStateError& e) {
+      EXPECT_EQ(e.quantity(), "ELLIPSOID 3 CONTACT 7 INTERACTION") << bad;
+    }
+    q = p;
+    q.energy.rotational[2] = bad;
+    try {
+      require_finite_step(0.01, zero, zero, zero, s, &q);
+      ADD_FAILURE() << "no error for " << bad;
+    } catch (const NonFiniteStateError& e) {
+      EXPECT_EQ(e.quantity(), "ROTATIONAL KINETIC ENERGY(3)") << bad;
+    }
+    try {
+      require_finite_step(bad, zero, zero, zero, s, &p);
+      ADD_FAILURE() << "no error for " << bad;
+    } catch (const NonFiniteStateError& e) {
+      EXPECT_EQ(e.quantity(), "TIME") << bad;
+    }
+  }
 }
 
 // A field right-adjusted in its 10 columns (the reader wants E-format numbers so).

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <type_traits>
 
 #include "hsri3d/model/run_error.h"
 #include "hsri3d/simulation/time_history.h"
@@ -19,7 +20,29 @@ namespace hsri3d {
 
 namespace finite_check {
 
-inline void add(Finder& f, const StepSample& s) {
+// The check of a step that passes, which is nearly every step: v * 0 summed over every value
+// is 0 when all are finite and NaN as soon as one is not (inf * 0 and NaN * 0 are NaN, and NaN
+// stays NaN in a sum), with no branch per value. Only a step that fails is looked at again
+// with a Finder, for the name of its first quantity that is not finite. A fifth of what the
+// Finder costs a step (about 2000 instructions, most of them branches at print points).
+class AllFinite {
+ public:
+  bool found() const { return false; }
+  void value(double v, std::string_view = {}, std::string_view = {}, int = 0) { sum_ += v * 0.0; }
+  template <typename V>
+  void vector(const V& v, std::string_view = {}, std::string_view = {}) {
+    for (int i = 0; i < static_cast<int>(v.size()); ++i) sum_ += v[i] * 0.0;
+  }
+  bool all_finite() const { return sum_ == 0.0; }
+
+ private:
+  double sum_ = 0.0;
+};
+
+// add(f, ...) visits every quantity of a step sample or a print point in the order of their
+// names, for a Finder (the first that is not finite, named) or an AllFinite (whether all are).
+template <typename F>
+void add(F& f, const StepSample& s) {
   f.value(s.time, "STEP TIME");
   f.vector(s.head_acceleration, "HEAD ACCELERATION");
   f.vector(s.head_acceleration_b, "HEAD ACCELERATION (HEAD AXES)");
@@ -33,7 +56,8 @@ inline void add(Finder& f, const StepSample& s) {
   f.vector(s.relative_angles[1], "HIP RELATIVE ANGLE");
 }
 
-inline void add(Finder& f, const PrintPoint& p) {
+template <typename F>
+void add(F& f, const PrintPoint& p) {
   f.value(p.time, "PRINT TIME");
   f.vector(p.vehicle.displacement, "VEHICLE DISPLACEMENT");
   f.vector(p.vehicle.velocity, "VEHICLE VELOCITY");
@@ -77,11 +101,15 @@ inline void add(Finder& f, const PrintPoint& p) {
     const double values[] = {i.force,     i.deflection,    i.rate,       i.impact_x,
                              i.impact_y,  i.effectiveness, i.point.x(),  i.point.y(),
                              i.point.z(), i.normal.x(),    i.normal.y(), i.normal.z()};
-    for (double v : values)
-      if (!std::isfinite(v)) {
-        f.value(v, fmt::format("ELLIPSOID {} CONTACT {} INTERACTION", i.ellipsoid, i.contact));
-        return;
-      }
+    if constexpr (std::is_same_v<F, Finder>) {
+      for (double v : values)
+        if (!std::isfinite(v)) {
+          f.value(v, fmt::format("ELLIPSOID {} CONTACT {} INTERACTION", i.ellipsoid, i.contact));
+          return;
+        }
+    } else {
+      for (double v : values) f.value(v);
+    }
   }
   f.vector(p.energy.translational, "TRANSLATIONAL KINETIC ENERGY");
   f.vector(p.energy.rotational, "ROTATIONAL KINETIC ENERGY");
@@ -95,13 +123,19 @@ inline void add(Finder& f, const PrintPoint& p) {
 template <typename V>
 void require_finite_step(double t, const V& z, const V& zd, const V& zdd, const StepSample& sample,
                          const PrintPoint* point) {
+  auto visit = [&](auto& f) {
+    f.value(t, "TIME");
+    f.vector(z, "GENERALIZED COORDINATE");
+    f.vector(zd, "GENERALIZED VELOCITY");
+    f.vector(zdd, "GENERALIZED ACCELERATION");
+    finite_check::add(f, sample);
+    if (point) finite_check::add(f, *point);
+  };
+  finite_check::AllFinite all;
+  visit(all);
+  if (all.all_finite()) return;
   finite_check::Finder f;
-  f.value(t, "TIME");
-  f.vector(z, "GENERALIZED COORDINATE");
-  f.vector(zd, "GENERALIZED VELOCITY");
-  f.vector(zdd, "GENERALIZED ACCELERATION");
-  finite_check::add(f, sample);
-  if (point) finite_check::add(f, *point);
+  visit(f);
   if (f.found()) throw NonFiniteStateError(t, f.first());
 }
 
