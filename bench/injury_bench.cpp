@@ -1,9 +1,11 @@
 // The injury data of the sample run alone (Table 15 pages 2-5 and the modern criteria), and
-// HIC15 / HIC36 alone on the run's head resultant at every established step.
+// HIC15 / HIC36 alone on the run's head resultant at every established step, unfiltered and as the
+// injury evaluation gives it to HIC (CFC 1000 on a uniform 0.1 ms step).
 #include <benchmark/benchmark.h>
 
 #include "hsri3d/injury/criteria.h"
 #include "hsri3d/injury/injury.h"
+#include "hsri3d/injury/sample_channels.h"
 #include "sample_run.h"
 
 namespace hsri3d::bench {
@@ -38,6 +40,22 @@ void BM_Hic(benchmark::State& state, double window) {
 }
 BENCHMARK_CAPTURE(BM_Hic, HIC15, 0.015)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Hic, HIC36, 0.036)->Unit(benchmark::kMicrosecond);
+
+// The head resultant as evaluate_injury's modern criteria give it to HIC: each component
+// filtered with CFC 1000 on the uniform step of InjuryOptions (0.1 ms: 2001 samples in 0.2 s).
+void BM_HicFiltered(benchmark::State& state, double window) {
+  const InjuryOptions opt;
+  const injury::Series s = injury::resultant(
+      sample_run().steps, [](const StepSample& p) { return p.head_acceleration_b; },
+      1.0 / kStandardGravity, opt.head_cfc, opt.filter_step);
+  for (auto _ : state) {
+    const injury::HicResult h = injury::hic(s, window);
+    benchmark::DoNotOptimize(h.value);
+  }
+  state.counters["samples"] = double(s.size());
+}
+BENCHMARK_CAPTURE(BM_HicFiltered, HIC15, 0.015)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_HicFiltered, HIC36, 0.036)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace hsri3d::bench

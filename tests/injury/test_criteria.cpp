@@ -1,11 +1,13 @@
 // Criteria of injury/criteria.h against closed forms and against scripts/injury_reference.py.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "hsri3d/injury/criteria.h"
 
@@ -229,6 +231,23 @@ TEST(Clip, TrianglesAndSeparatedRectangles) {
                             {0.0, 0.0, 50.0, 50.0, 0.0, 0.0, 50.0, 50.0, 0.0, 0.0});
   EXPECT_DOUBLE_EQ(clip_single(rects, 0.003), 0.0);
   EXPECT_DOUBLE_EQ(clip_cumulative(rects, 0.003), 50.0);
+}
+
+// Levels sorted once for both clips give what each clip finds with its own sort; a series with
+// samples and no levels is refused rather than read out of range.
+TEST(Clip, LevelsSortedOnceGiveTheSameClips) {
+  const Series two = make({0.0, 0.010, 0.016, 0.022, 0.030, 0.036, 0.042, 0.060},
+                          {0.0, 0.0, 90.0, 0.0, 0.0, 90.0, 0.0, 0.0});
+  const Series q = square(45.0, 0.010, 0.003, 0.030);
+  for (const Series& s : {two, q}) {
+    const std::vector<double> levels = clip_levels(s);
+    EXPECT_TRUE(std::is_sorted(levels.begin(), levels.end()));
+    EXPECT_EQ(clip_single(s, 0.003, levels), clip_single(s, 0.003));
+    EXPECT_EQ(clip_cumulative(s, 0.003, levels), clip_cumulative(s, 0.003));
+  }
+  EXPECT_EQ(clip_levels(two), (std::vector<double>{0.0, 90.0}));
+  EXPECT_THROW(clip_single(two, 0.003, {}), std::invalid_argument);
+  EXPECT_THROW(clip_cumulative(two, 0.003, {}), std::invalid_argument);
 }
 
 // Two triangles above a tolerance of 40: crossings by similar triangles.

@@ -69,15 +69,6 @@ struct Pwl {
   double slope(std::size_t k) const { return (a[k + 1] - a[k]) / h(k); }
   // integral at t[k] + u within segment k (0 <= u <= h(k))
   double I(std::size_t k, double u) const { return C[k] + a[k] * u + 0.5 * slope(k) * u * u; }
-  // segment containing time x: the k with t[k] <= x <= t[k+1], h(k) > 0 (n >= 2)
-  std::size_t segment_of(double x) const {
-    auto it = std::upper_bound(t.begin(), t.end(), x);
-    std::size_t k = static_cast<std::size_t>(it - t.begin());
-    k = k == 0 ? 0 : k - 1;
-    if (k >= n - 1) k = n - 2;
-    while (k > 0 && h(k) <= 0.0) --k;
-    return k;
-  }
 };
 
 struct HicBest {
@@ -106,10 +97,12 @@ double positive_area(double x0, double x1, double h) {
 // whose signal is at most M: HIC = I^2.5 / w^1.5 <= min(D^2.5 / w^1.5, w M^2.5) (the mean is at
 // most M). The first falls with w, the second rises; the bound is the larger of the two at the
 // w in [wmin, wmax] nearest to their crossing D / M.
-double window_bound(double D, double M, double wmin, double wmax) {
+inline double window_bound(double D, double M, double wmin, double wmax) {
   if (!(D > 0.0) || !(M > 0.0) || !(wmax > 0.0)) return 0.0;
-  const double w = std::clamp(D / M, std::min(wmin, wmax), wmax);
-  return std::min(pow25(D) / (w * std::sqrt(w)), w * pow25(M));
+  const double lo = std::min(wmin, wmax);
+  if (D < lo * M) return pow25(D) / (lo * std::sqrt(lo));
+  if (D > wmax * M) return wmax * pow25(M);
+  return D * M * std::sqrt(M);
 }
 
 // Level-set components {a >= c}: start = s0 + s1 c, end = e0 + e1 c (linear in c as long as no
@@ -119,24 +112,27 @@ struct Component {
   double length(double c) const { return (e0 + e1 * c) - (s0 + s1 * c); }
 };
 
-std::vector<Component> components(const Series& s, double c) {
-  std::vector<Component> out;
+// Calls f(component) for each, in time order, with no list of them kept (the clips' searches
+// ask for them a dozen times a series).
+template <class F>
+void for_each_component(const Series& s, double c, F&& f) {
   const auto& t = s.t;
   const auto& a = s.x;
   bool in = a[0] >= c;
   Component cur;
   if (in) cur.s0 = t[0];
   for (std::size_t k = 0; k + 1 < s.size(); ++k) {
-    const double h = t[k + 1] - t[k];
     if (in && a[k + 1] < c) {
       // a falls through c inside segment k: end = t_k + h (a_k - c) / (a_k - a_k+1)
+      const double h = t[k + 1] - t[k];
       const double d = a[k] - a[k + 1];
       cur.e0 = t[k] + h * a[k] / d;
       cur.e1 = -h / d;
-      out.push_back(cur);
+      f(cur);
       in = false;
     } else if (!in && a[k + 1] >= c) {
       // a rises through c: start = t_k + h (c - a_k) / (a_k+1 - a_k)
+      const double h = t[k + 1] - t[k];
       const double d = a[k + 1] - a[k];
       cur = Component{};
       cur.s0 = t[k] - h * a[k] / d;
@@ -147,21 +143,20 @@ std::vector<Component> components(const Series& s, double c) {
   if (in) {
     cur.e0 = t.back();
     cur.e1 = 0.0;
-    out.push_back(cur);
+    f(cur);
   }
-  return out;
 }
 
 double longest(const Series& s, double c) {
   double best = 0.0;
-  for (const auto& comp : components(s, c)) best = std::max(best, comp.length(c));
+  for_each_component(s, c, [&](const Component& comp) { best = std::max(best, comp.length(c)); });
   return best;
 }
 
 // Total time with a >= c.
 double measure(const Series& s, double c) {
   double m = 0.0;
-  for (const auto& comp : components(s, c)) m += comp.length(c);
+  for_each_component(s, c, [&](const Component& comp) { m += comp.length(c); });
   return m;
 }
 
@@ -233,10 +228,16 @@ std::vector<double> row_bounds(const Pwl& p, const std::vector<double>& P, doubl
   w[kBands] = Lw;
   for (int k = kBands; k > 0; --k) w[k - 1] = w[k] / kRatio;
   w[0] = 0.0;
+  // The bands k >= 2 compared by the square of their bound, D^5 / w_k^3, with 1 / w_k^3 found
+  // once: per band and row a few multiplications, and one square root per row, instead of two
+  // square roots and a division per band and row (their latency was a fifth of HIC's time). A
+  // D^5 that overflows gives an infinite bound: the row is searched, never wrongly skipped.
+  std::array<double, kBands + 1> inverse_w3{};
+  for (int k = 1; k < kBands; ++k) inverse_w3[k] = 1.0 / (w[k] * w[k] * w[k]);
   std::array<std::size_t, kBands + 1> idx{};  // first sample at or beyond t[r+1] + w[k]
   for (std::size_t r = 0; r < rows; ++r) {
     if (row_bound[r] * margin < found) continue;
-    double bound = 0.0;
+    double narrowest = 0.0, wider_squared = 0.0;
     for (int k = 1; k <= kBands; ++k) {
       std::size_t& e = idx[k];
       e = std::max(e, r + 1);
@@ -244,12 +245,13 @@ std::vector<double> row_bounds(const Pwl& p, const std::vector<double>& P, doubl
       if (k == 1) {
         double m = 0.0;  // max(a, 0) over the narrowest band's reach
         for (std::size_t q = r; q <= e; ++q) m = std::max(m, a[q]);
-        bound = w[1] * pow25(m);
+        narrowest = w[1] * pow25(m);
       } else {
-        bound = std::max(bound, pow25(P[e] - P[r]) / (w[k - 1] * std::sqrt(w[k - 1])));
+        const double D = P[e] - P[r], D2 = D * D;
+        wider_squared = std::max(wider_squared, D2 * D2 * D * inverse_w3[k - 1]);
       }
     }
-    row_bound[r] = std::min(row_bound[r], bound);
+    row_bound[r] = std::min(row_bound[r], std::max(narrowest, std::sqrt(wider_squared)));
   }
   return row_bound;
 }
@@ -265,8 +267,17 @@ BackWindows back_windows(const Pwl& p, double L) {
   BackWindows b;
   b.first.assign(rows + 1, 0);
   std::vector<std::size_t> row_of(n, rows);
-  for (std::size_t i = 0; i < n; ++i)
-    if (t[i] - L >= t.front()) row_of[i] = p.segment_of(t[i] - L);
+  // The segment of t[i] - L for each i (the k with t[k] <= t[i] - L <= t[k+1] and h(k) > 0), by a
+  // pointer that only moves on (t[i] - L does not decrease): the largest k <= n - 2 with
+  // t[k] <= t[i] - L, then back over segments of no length.
+  for (std::size_t i = 0, k = 0; i < n; ++i) {
+    const double x = t[i] - L;
+    if (!(x >= t.front())) continue;
+    while (k + 2 < n && t[k + 1] <= x) ++k;
+    std::size_t r = k;
+    while (r > 0 && p.h(r) <= 0.0) --r;
+    row_of[i] = r;
+  }
   for (std::size_t i = 0; i < n; ++i)
     if (row_of[i] < rows) ++b.first[row_of[i] + 1];
   for (std::size_t r = 0; r < rows; ++r) b.first[r + 1] += b.first[r];
@@ -328,7 +339,7 @@ HicResult hic(const Series& a_g, double L) {
   // again.
   for (std::size_t r = 0, j = 0; r < rows && t[r] + L <= t.back(); ++r) {
     while (j + 2 < n && t[j + 1] <= t[r] + L) ++j;
-    while (j > 0 && p.h(j) <= 0.0) --j;  // as segment_of: a segment of positive length
+    while (j > 0 && p.h(j) <= 0.0) --j;  // as for the back windows: a segment of positive length
     best.consider(t[r], p.C[r], t[r] + L, p.I(j, t[r] + L - t[j]));
   }
   const std::vector<double> row_bound = row_bounds(p, P, Lw, best.r.value, kMargin);
@@ -371,24 +382,25 @@ HicResult hic(const Series& a_g, double L) {
   std::vector<double> roots;
   for (const std::size_t r : order) {
     if (beaten(row_bound[r])) break;
-    // (A) both ends at samples
-    for (std::size_t q = r + 1; q < n && t[q] - t[r] <= Lw; ++q)
-      best.consider(t[r], p.C[r], t[q], p.C[q]);
     // (B) one end at a sample, the other a full window away: t1 = t[r] was considered for every
     // row before the bounds; here t2 = t[i] with t1 = t[i] - L in this row.
     for (std::size_t b = back_first[r]; b < back_first[r + 1]; ++b) {
       const std::size_t i = back_samples[b];
       best.consider(t[i] - L, p.I(r, t[i] - L - t[r]), t[i], p.C[i]);
     }
-    // Pairs (segment r, segment j >= r): (C) t1 = t[r], t2 inside segment j; (E) on the window
-    // limit; (F) interior. Each pair is first bounded: t1 in [t[r], t[r+1]], t2 in [t[j], t[j+1]].
+    // Pairs (segment r, segment j >= r): (A) both ends at samples, t1 = t[r], t2 = t[j+1]; (C)
+    // t1 = t[r], t2 inside segment j; (E) on the window limit; (F) interior. Each pair is first
+    // bounded: t1 in [t[r], t[r+1]], t2 in [t[j], t[j+1]], so that the windows (A) of a block or
+    // a pair whose bound is beaten are not computed either (a window of (A) costs two square
+    // roots and a division; most of a row's are in such blocks).
     const bool r_open = p.h(r) > 0.0;
     const double sr = r_open ? p.slope(r) : 0.0;
     double M = std::max(a[r], 0.0);
     for (std::size_t j = r; j + 1 < n; ++j) {
       const bool c_pair = t[j] - t[r] < L;
       const bool ef_pair = j > r && r_open && t[j] - t[r + 1] < L;
-      if (!c_pair && !(j > r && t[j] - t[r + 1] < L)) break;
+      const bool a_pair = t[j + 1] - t[r] <= Lw;
+      if (!c_pair && !a_pair && !(j > r && t[j] - t[r + 1] < L)) break;
       // A whole block of segments j .. j + kBlock - 1 bounded at once (t2 in [t[j],
       // t[j + kBlock]], the integral to t[j + kBlock], the block's largest sample).
       if (j % kBlock == 0 && j + kBlock < n) {
@@ -402,6 +414,7 @@ HicResult hic(const Series& a_g, double L) {
       M = std::max(M, a[j + 1]);
       if (p.h(j) <= 0.0) continue;
       if (beaten(pair_bound(r, j, j + 1, M))) continue;
+      if (a_pair) best.consider(t[r], p.C[r], t[j + 1], p.C[j + 1]);
       const double sj = p.slope(j);
       if (c_pair) {
         // dF/dt2 = 0 <=> 2.5 a(t2)(t2 - t1) = 1.5 (I(t2) - I(t1)); with u = t2 - t_j,
@@ -463,30 +476,40 @@ HicResult hic(const Series& a_g, double L) {
   return best.r;
 }
 
-double clip_single(const Series& a, double D) {
+std::vector<double> clip_levels(const Series& a) {
+  check_series(a, "3 ms clip");
+  return a.empty() ? std::vector<double>{} : sorted_levels(a);
+}
+
+double clip_single(const Series& a, double D) { return clip_single(a, D, clip_levels(a)); }
+double clip_cumulative(const Series& a, double D) { return clip_cumulative(a, D, clip_levels(a)); }
+
+double clip_single(const Series& a, double D, const std::vector<double>& v) {
   check_series(a, "3 ms clip");
   if (a.empty()) return 0.0;
-  const std::vector<double> v = sorted_levels(a);
+  if (v.empty())
+    throw std::invalid_argument("3 ms clip: no levels given for a series with samples");
   auto ok = [&](double c) { return longest(a, c) >= D - kLengthTolerance; };
   if (!ok(v.front())) return v.front();  // record shorter than D
   const std::size_t k = last_true(v, ok);
   if (k + 1 == v.size()) return v.back();
   const double lo = v[k], hi = v[k + 1], mid = 0.5 * (lo + hi);
   double c = lo;
-  for (const auto& comp : components(a, mid)) {
+  for_each_component(a, mid, [&](const Component& comp) {
     const double r0 = comp.e0 - comp.s0, r1 = comp.e1 - comp.s1;  // length = r0 + r1 c
     if (r1 < 0.0)
       c = std::max(c, std::clamp((D - r0) / r1, lo, hi));
     else if (r0 >= D - kLengthTolerance)
       c = hi;
-  }
+  });
   return c;
 }
 
-double clip_cumulative(const Series& a, double D) {
+double clip_cumulative(const Series& a, double D, const std::vector<double>& v) {
   check_series(a, "3 ms clip");
   if (a.empty()) return 0.0;
-  const std::vector<double> v = sorted_levels(a);
+  if (v.empty())
+    throw std::invalid_argument("3 ms clip: no levels given for a series with samples");
   auto ok = [&](double c) { return measure(a, c) >= D - kLengthTolerance; };
   if (!ok(v.front())) return v.front();
   const std::size_t k = last_true(v, ok);

@@ -45,6 +45,11 @@ HicResult hic(const Series& a_g, double max_window);
 // shorter than D, both return the record's minimum (single) or its lowest value (cumulative).
 double clip_single(const Series& a, double duration);
 double clip_cumulative(const Series& a, double duration);
+// The same with the series' distinct sample values in increasing order (clip_levels), which both
+// search: a series with both clips is sorted once.
+std::vector<double> clip_levels(const Series& a);
+double clip_single(const Series& a, double duration, const std::vector<double>& levels);
+double clip_cumulative(const Series& a, double duration, const std::vector<double>& levels);
 
 // Excursions beyond a tolerance (the report's EXCES, Table 23 item 13): maximal intervals where
 //   Above:     x > tol,

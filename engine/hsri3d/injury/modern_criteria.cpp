@@ -37,14 +37,16 @@ void evaluate_modern_criteria(const RunResult& run, const InjuryOptions& opt, In
   // The 3 ms clips of a resultant: the level held continuously, and held in all, for D.
   auto add_clips = [&](const Series& a, const std::string& clip, const std::string& cumulative,
                        const std::string& def, int cfc) {
+    if (!wanted(clip) && !wanted(cumulative)) return;
+    const std::vector<double> levels = injury::clip_levels(a);  // sorted once for both
     if (wanted(clip))
       r.modern.push_back(
           {clip, fmt::format("highest level exceeded continuously for {} ms; {}", dms, def), "G",
-           injury::clip_single(a, D), 0, 0, cfc});
+           injury::clip_single(a, D, levels), 0, 0, cfc});
     if (wanted(cumulative))
       r.modern.push_back({cumulative,
                           fmt::format("highest level exceeded for a total of {} ms; {}", dms, def),
-                          "G", injury::clip_cumulative(a, D), 0, 0, cfc});
+                          "G", injury::clip_cumulative(a, D, levels), 0, 0, cfc});
   };
 
   // Modern criteria, on the integrator's steps when recorded. Each channel is filtered only
