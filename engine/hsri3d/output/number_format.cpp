@@ -45,15 +45,18 @@ std::string printed_digits(double value, std::chars_format format, int precision
   return buf;
 }
 
-// Appends the digits of n, at least `width` of them (zeros in front).
-void append_digits(std::string& out, std::uint64_t n, int width) {
+// Writes the digits of n at o, at least `width` of them (zeros in front; width <= 20), and
+// returns the end. The formats below build their text in a buffer of this kind and make their
+// string once: a character appended to a string at a time cost a third of the printed pages.
+char* put_digits(char* o, std::uint64_t n, int width) {
   char buf[20];
   int k = 0;
   do {
     buf[k++] = static_cast<char>('0' + n % 10);
     n /= 10;
   } while (n != 0 || k < width);
-  while (k > 0) out += buf[--k];
+  while (k > 0) *o++ = buf[--k];
+  return o;
 }
 
 }  // namespace
@@ -66,12 +69,14 @@ std::string format_fixed(double value, int decimals) {
   if (fixed_decimals(std::abs(value), decimals, scaled)) {
     // printf's %.*f from the rounded integer: the sign even when the digits are all zero
     // ("-0.00"), the integer part, the point and exactly `decimals` decimals.
-    std::string s = std::signbit(value) ? "-" : "";
+    char buf[32];  // sign, up to 10 integer digits, the point, up to 9 decimals
+    char* o = buf;
+    if (std::signbit(value)) *o++ = '-';
     const std::uint64_t unit = kPowersOfTen[decimals];
-    append_digits(s, scaled / unit, 1);
-    s += '.';
-    if (decimals > 0) append_digits(s, scaled % unit, decimals);
-    return s;
+    o = put_digits(o, scaled / unit, 1);
+    *o++ = '.';
+    if (decimals > 0) o = put_digits(o, scaled % unit, decimals);
+    return std::string(buf, o);
   }
   std::string s = printed_digits(value, std::chars_format::fixed, decimals);
   if (decimals == 0) s += '.';  // FORTRAN F10.0 writes the point: "38."
@@ -86,13 +91,17 @@ std::string format_exponent(double value, int digits, ExponentSign sign, char le
   int e10;
   if (significant_digits(std::abs(value), digits, mantissa_digits, e10)) {
     // The FORTRAN 0.dddd mantissa: the digits d.ddd x 10^e10 with the exponent one higher.
-    std::string out = std::signbit(value) ? "-0." : "0.";
-    append_digits(out, mantissa_digits, digits);
-    out += letter;
+    char buf[32];  // "-0.", up to 10 digits, the letter, the sign, up to 3 exponent digits
+    char* o = buf;
+    if (std::signbit(value)) *o++ = '-';
+    *o++ = '0';
+    *o++ = '.';
+    o = put_digits(o, mantissa_digits, digits);
+    *o++ = letter;
     const int exponent = e10 + 1;
-    out += exponent < 0 ? '-' : (sign == ExponentSign::Report ? ' ' : '+');
-    append_digits(out, static_cast<std::uint64_t>(std::abs(exponent)), 2);
-    return out;
+    *o++ = exponent < 0 ? '-' : (sign == ExponentSign::Report ? ' ' : '+');
+    o = put_digits(o, static_cast<std::uint64_t>(std::abs(exponent)), 2);
+    return std::string(buf, o);
   }
   // d.ddde+XX from the C library (which carries the rounding into the exponent), rewritten as
   // the FORTRAN 0.dddd mantissa with the exponent one higher.

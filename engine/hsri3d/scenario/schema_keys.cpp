@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
 #include <string_view>
 
 #include "hsri3d/deck/fields.h"
@@ -31,24 +30,23 @@ std::string generalize(const std::string& s) {
 
 std::vector<KeyPattern> make_patterns() {
   std::vector<KeyPattern> out;
-  std::set<std::string> seen;
+  std::map<std::string, std::size_t> seen;  // each pattern's place in `out`
   // A pattern met again (a pulse point's time and value, linear and angular pulses) keeps
   // every unit it may have: "s|g|deg/s^2".
   auto add = [&](KeyPattern p) {
-    if (seen.insert(p.pattern).second) {
+    const auto [it, is_new] = seen.emplace(p.pattern, out.size());
+    if (is_new) {
       out.push_back(std::move(p));
       return;
     }
-    for (KeyPattern& q : out) {
-      if (q.pattern != p.pattern) continue;
-      if (!p.unit.empty() && ("|" + q.unit + "|").find("|" + p.unit + "|") == std::string::npos) {
-        q.unit += "|" + p.unit;
-        q.meaning += "; " + p.meaning;
-      }
-      // Values of different ranges under one pattern (a point's time >= 0 and its value): the
-      // pattern states no range; the compiler checks each at its key.
-      if (q.spec && p.spec && q.spec->range != p.spec->range) q.spec = nullptr;
+    KeyPattern& q = out[it->second];
+    if (!p.unit.empty() && ("|" + q.unit + "|").find("|" + p.unit + "|") == std::string::npos) {
+      q.unit += "|" + p.unit;
+      q.meaning += "; " + p.meaning;
     }
+    // Values of different ranges under one pattern (a point's time >= 0 and its value): the
+    // pattern states no range; the compiler checks each at its key.
+    if (q.spec && p.spec && q.spec->range != p.spec->range) q.spec = nullptr;
   };
   add({"title", "run title (V card)", "", "", "text", 'V', 1});
   add({"segments.*.parent", "the segment the joint joins it to (head and legs: torso)", "", "",
