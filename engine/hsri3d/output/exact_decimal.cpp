@@ -128,8 +128,20 @@ bool ten_digits(double v, TenDigits& out) {
   out.value = negative ? -magnitude : magnitude;
 
   // The layout of "%.10g": fixed when -4 <= exponent < 10, else d.ddde[+-]xx.
+  // Two digits at a time from a table of the hundred pairs: half the divisions (the digits were
+  // a third of the results file's rounding).
+  static constexpr char kPairs[] =
+      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+      "8081828384858687888990919293949596979899";
   char ds[10] = {};
-  for (int i = nd - 1; i >= 0; --i, m /= 10) ds[i] = static_cast<char>('0' + m % 10);
+  int left = nd;  // digits still to write, from the last
+  for (; left >= 2; left -= 2, m /= 100) {
+    const std::uint64_t pair = 2 * (m % 100);
+    ds[left - 2] = kPairs[pair];
+    ds[left - 1] = kPairs[pair + 1];
+  }
+  if (left == 1) ds[0] = static_cast<char>('0' + m);
   if (negative) *o++ = '-';
   if (exponent >= -4 && exponent < 10) {
     if (exponent < 0) {
