@@ -25,13 +25,15 @@ RelativeAngles relative_angles(const BodyKinematics& body, Segment i) {
   ra.angles = euler_angles(R.r00, R.r01, R.r02, R.r12, R.r22);
   ra.lever_arms.setZero();
   // Lever arms (2.7.15)-(2.7.17) by the chain rule on the three matrix elements used.
-  const double a = R.r00 * R.r00 + R.r01 * R.r01;
-  const double c = R.r12 * R.r12 + R.r22 * R.r22;
-  const double sp = std::sqrt(std::max(1e-300, 1.0 - R.r02 * R.r02));
+  // The three denominators inverted once: three divisions instead of eighteen (a division's
+  // latency is that of a dozen multiplications).
+  const double inverse_a = 1.0 / (R.r00 * R.r00 + R.r01 * R.r01);
+  const double inverse_c = 1.0 / (R.r12 * R.r12 + R.r22 * R.r22);
+  const double inverse_sp = 1.0 / std::sqrt(std::max(1e-300, 1.0 - R.r02 * R.r02));
   auto add = [&](int col, const Five& dR) {
-    ra.lever_arms(0, col) = (R.r00 * dR.r01 - R.r01 * dR.r00) / a;
-    ra.lever_arms(1, col) = -dR.r02 / sp;
-    ra.lever_arms(2, col) = (R.r22 * dR.r12 - R.r12 * dR.r22) / c;
+    ra.lever_arms(0, col) = (R.r00 * dR.r01 - R.r01 * dR.r00) * inverse_a;
+    ra.lever_arms(1, col) = -dR.r02 * inverse_sp;
+    ra.lever_arms(2, col) = (R.r22 * dR.r12 - R.r12 * dR.r22) * inverse_c;
   };
   for (int j = 0; j < 3; ++j) {
     add(angle_index(Segment::Torso) + j, five(fi.A, f1.dA[j]));
