@@ -206,5 +206,35 @@ TEST(BodyKinematics, PointJacobianAndBiasMatchFiniteDifferences) {
   }
 }
 
+TEST(BodyKinematics, ForcesSummedPerSegmentGiveTheirGeneralizedForce) {
+  // Forces at points of every segment: their generalized force formed once from the sums
+  // (SegmentForceSums) against the sum of J^T F point by point (add_generalized_force) and
+  // against J^T F with the Jacobian of point(); the same to rounding.
+  const BodyGeometry g = sample_geometry();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-10.0, 10.0);
+  Vec12 z, zd;
+  random_state(rng, z, zd);
+  const BodyKinematics k(g, z, zd);
+  SegmentForceSums sums;
+  Vec12 point_by_point = Vec12::Zero(), by_jacobian = Vec12::Zero(), summed = Vec12::Zero();
+  for (int n = 0; n < 12; ++n) {
+    const Segment seg = static_cast<Segment>(n % 3);
+    const Vec3 r_b(u(rng), u(rng), u(rng)), F(100 * u(rng), 100 * u(rng), 100 * u(rng));
+    sums.add(seg, r_b, F);
+    k.add_generalized_force(seg, r_b, F, point_by_point);
+    by_jacobian += k.point(seg, r_b).jacobian.transpose() * F;
+  }
+  sums.add_to(k, summed);
+  const double scale = point_by_point.norm();
+  ASSERT_GT(scale, 1e3);
+  EXPECT_LT((summed - point_by_point).norm(), 1e-13 * scale);
+  EXPECT_LT((summed - by_jacobian).norm(), 1e-13 * scale);
+  // No force added: nothing added.
+  Vec12 none = Vec12::Zero();
+  SegmentForceSums{}.add_to(k, none);
+  EXPECT_EQ(none, Vec12::Zero());
+}
+
 }  // namespace
 }  // namespace hsri3d

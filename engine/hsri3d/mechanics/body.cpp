@@ -107,6 +107,22 @@ void BodyKinematics::add_generalized_force(Segment s, const Vec3& r_b, const Vec
   for (int j = 0; j < 3; ++j) Q[c + j] += (f.euler.dA[j].transpose() * r_b).dot(F);
 }
 
+void BodyKinematics::add_generalized_force_sum(Segment s, const Vec3& F, const Mat3& G,
+                                               Vec12& Q) const {
+  // As add_generalized_force, with (dA_j^T r_b) . F summed over the points as <dA_j, G>.
+  const int i = static_cast<int>(s);
+  const Jac& J = cg_[i].jacobian;
+  const int c = angle_index(s);
+  Q.head<3>() += F;
+  if (s != Segment::Torso)
+    for (int k = 0; k < 3; ++k) {
+      Q[3 + k] += J.col(3 + k).dot(F);
+      Q[c + k] += J.col(c + k).dot(F);
+    }
+  const SegmentFrame& f = frames_[i];
+  for (int j = 0; j < 3; ++j) Q[c + j] += f.euler.dA[j].cwiseProduct(G).sum();
+}
+
 Vec3 BodyKinematics::neck() const {
   return z_.head<3>() + to_inertial(Segment::Torso, Vec3(0, 0, -g_.rho1));
 }

@@ -88,6 +88,9 @@ class BodyKinematics {
   // Adds J^T F to Q, J the Jacobian of the point r_b of segment s: the generalized force of an
   // inertial force F applied there (2.4.9), without forming J.
   void add_generalized_force(Segment s, const Vec3& r_b, const Vec3& F, Vec12& Q) const;
+  // The same for forces at several points of segment s, given by their sum F and the sum G of
+  // r_b F^T (SegmentForceSums).
+  void add_generalized_force_sum(Segment s, const Vec3& F, const Mat3& G, Vec12& Q) const;
   // Its position alone (the same value as point(s, r_b).position, without the Jacobian).
   Vec3 position(Segment s, const Vec3& r_b) const {
     Vec3 p = cg_[static_cast<int>(s)].position;
@@ -123,6 +126,33 @@ void mass_matrix_and_velocity_terms(const BodyKinematics& k, Mat12& M, Vec12& QT
 Vec12 gravity_force(const BodyKinematics& k, double g);
 
 // Kinetic energy of each segment (2.3.4), (2.3.7): translational and rotational.
+// Forces applied at points of the segments, summed per segment, so that their generalized force
+// is formed once an evaluation: J^T F summed over the points of a segment is J_cg^T (the sum of
+// F) plus, in the segment's own angle columns, the sum over a, b of dA_j(a, b) G(a, b), with
+// G the sum of r_b F^T (column j of a point's J is dA_j^T r_b, and (dA_j^T r_b) . F is
+// r_b^T dA_j F). Twelve multiply-adds a force instead of about sixty (the contact forces: 28
+// touching pairs at the mid-crash state).
+class SegmentForceSums {
+ public:
+  void add(Segment s, const Vec3& r_b, const Vec3& F) {
+    const int i = static_cast<int>(s);
+    force_[i] += F;
+    moment_[i].noalias() += r_b * F.transpose();
+    any_[i] = true;
+  }
+  // Adds the generalized force of every force added so far to Q.
+  void add_to(const BodyKinematics& body, Vec12& Q) const {
+    for (int i = 0; i < kSegments; ++i)
+      if (any_[i])
+        body.add_generalized_force_sum(static_cast<Segment>(i), force_[i], moment_[i], Q);
+  }
+
+ private:
+  std::array<Vec3, kSegments> force_{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  std::array<Mat3, kSegments> moment_{Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};
+  std::array<bool, kSegments> any_{};
+};
+
 struct SegmentEnergy {
   std::array<double, kSegments> translational{};
   std::array<double, kSegments> rotational{};

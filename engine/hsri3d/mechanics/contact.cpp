@@ -224,7 +224,8 @@ struct PairWrites {
   DebugSink* debug;  // ctx.debug
 };
 
-// One ellipsoid-surface pair (2.5.3)-(2.5.23): adds its force to QS, and writes what `w` says:
+// One ellipsoid-surface pair (2.5.3)-(2.5.23): adds its force to `forces` (and, for the debug
+// printout of switch 7 level 3, its generalized force to *debug_QS), and writes what `w` says:
 // the memory this pair leaves to the next point (`next`), its share of the ellipsoid's force
 // and its warning, its interaction (`out`). About 110 lines, on purpose: its stages (the bound,
 // the support point, the point's motion and surface coordinates, the law, the records) are
@@ -234,8 +235,8 @@ struct PairWrites {
 // take a dozen arguments each. The debug printouts, which stand alone, are functions.
 void add_pair_force(const Model& m, const ForceContext& ctx, PairWrites w,
                     const PlacedEllipsoid& pe, int k, const SurfacePlacement& s,
-                    const InteractionMemory& mem, InteractionMemory& next, Vec12& QS,
-                    ContactOutcome& out) {
+                    const InteractionMemory& mem, InteractionMemory& next, SegmentForceSums& forces,
+                    Vec12* debug_QS, ContactOutcome& out) {
   const bool record = w.memory;
   DebugSink* dbg = w.debug;
   const int e = pe.index;
@@ -312,10 +313,13 @@ void add_pair_force(const Model& m, const ForceContext& ctx, PairWrites w,
     // The effectiveness factor multiplies the whole force, spring and damping.
     force = effectiveness * r.force;
     // Lever arms (2.5.10)-(2.5.22): d delta / dz = -n . d x0 / dz at the material point.
-    if (force != 0.0) ctx.body.add_generalized_force(el.segment, r0_b, force * s.normal, QS);
-    if (dbg && dbg->on(7, 3))
+    if (force != 0.0) {
+      forces.add(el.segment, r0_b, force * s.normal);
+      if (debug_QS) ctx.body.add_generalized_force(el.segment, r0_b, force * s.normal, *debug_QS);
+    }
+    if (debug_QS)
       print_lever_arms(100 * (e + 1) + k + 1, el.segment, ctx, s.normal, r0_b, p.position, delta,
-                       QS);
+                       *debug_QS);
     if (dbg && dbg->on(10, 1))
       dbg->line(10, 100 * (e + 1) + k + 1,
                 {delta, delta_dot, r.force, r.next.permanent_set, r.next.unloading_zero});
@@ -354,7 +358,11 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
     out.negative_set_warnings.clear();
   }
   DebugSink* dbg = ctx.debug;
-  Vec12 QS = Vec12::Zero();
+  SegmentForceSums forces;
+  // The generalized force built up pair by pair, for switch 7 level 3 alone (the run's own is
+  // formed from the sums once, below).
+  Vec12 debug_QS = Vec12::Zero();
+  Vec12* const running = dbg && dbg->on(7, 3) ? &debug_QS : nullptr;
 
   if (dbg) print_surfaces(m, placed, *dbg);
 
@@ -377,9 +385,11 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
     for (int q = pairs.first[e]; q < pairs.first[e + 1]; ++q) {
       const int k = pairs.pairs[q].contact;
       InteractionMemory& pair_next = record ? next[q] : unrecorded;
-      add_pair_force(m, ctx, writes, pe, k, placed[k], last[q], pair_next, QS, out);
+      add_pair_force(m, ctx, writes, pe, k, placed[k], last[q], pair_next, forces, running, out);
     }
   }
+  Vec12 QS = Vec12::Zero();
+  forces.add_to(ctx.body, QS);
   Q += QS;
   if (dbg && dbg->on(7, 2)) dbg->line(7, -1, QS.data(), kDof);
 }
