@@ -1,5 +1,6 @@
 // A trial evaluation (one the integrator will not establish) finds the same accelerations as an
-// establishing one, bit for bit, and leaves the memory to commit and the records alone; an
+// establishing one, bit for bit, and leaves the memory to commit and the records (with the
+// segments' accelerations and orientations that a step records) alone; an
 // established one off the print times writes what a printed one does but the interactions: the
 // sample run at its mid-crash state (t = 0.065 s, 28 pairs touching, the head at its neck stop).
 #include <gtest/gtest.h>
@@ -45,6 +46,11 @@ void fill_with_marks(ForceMemory& next, Evaluation& ev) {
   ev.contacts.interactions[0].force = -123.0;
   ev.contacts.negative_set_warnings.assign(1, {-1, -1});
   ev.belt_warnings.assign(1, -1);
+  for (int s = 0; s < kSegments; ++s) {
+    ev.cg_acceleration[s].setConstant(-123.0);
+    ev.angular_acceleration_b[s].setConstant(-123.0);
+    ev.orientation[s].setConstant(-123.0);
+  }
 }
 
 // One evaluation at the mid-crash state from its committed memory, into a memory to commit and
@@ -80,17 +86,19 @@ TEST(TrialEvaluation, SameAccelerationsAsEstablishingWithoutItsMemoryOrRecords) 
     EXPECT_EQ(trial.QB[k], established.QB[k]) << "Q_B " << k;
     EXPECT_EQ(trial.QJ[k], established.QJ[k]) << "Q_J " << k;
   }
-  for (int s = 0; s < kSegments; ++s)
-    for (int i = 0; i < 3; ++i)
-      EXPECT_EQ(trial.cg_acceleration[s][i], established.cg_acceleration[s][i]);
-
-  // The memory to commit and the records are left alone.
+  // The memory to commit and the records are left alone, the recording's accelerations and
+  // orientations too (an established point's alone are recorded).
   for (const InteractionMemory& m : next_trial.interactions) EXPECT_EQ(m.law.permanent_set, -123.0);
   for (const LoadDeflectionMemory& b : next_trial.belts) EXPECT_EQ(b.permanent_set, -123.0);
   ASSERT_EQ(trial.contacts.interactions.size(), 1u);
   EXPECT_EQ(trial.contacts.interactions[0].force, -123.0);
   EXPECT_EQ(trial.contacts.negative_set_warnings.size(), 1u);
   EXPECT_EQ(trial.belt_warnings.size(), 1u);
+  for (int s = 0; s < kSegments; ++s) {
+    EXPECT_EQ(trial.cg_acceleration[s], Vec3::Constant(-123.0)) << "segment " << s;
+    EXPECT_EQ(trial.angular_acceleration_b[s], Vec3::Constant(-123.0)) << "segment " << s;
+    EXPECT_EQ(trial.orientation[s], Mat3::Constant(-123.0)) << "segment " << s;
+  }
 
   // The establishing evaluation wrote a memory for every pair (none of the marks survive it).
   const auto [next_again, again] = evaluate(occupant, c, EvaluationPurpose::Printed, true);
@@ -143,6 +151,12 @@ TEST(TrialEvaluation, EstablishedOffAPrintTimeWritesAllButTheInteractions) {
   }
   EXPECT_EQ(ev.contacts.negative_set_warnings, printed.contacts.negative_set_warnings);
   EXPECT_EQ(ev.belt_warnings, printed.belt_warnings);
+  for (int s = 0; s < kSegments; ++s) {
+    EXPECT_EQ(ev.cg_acceleration[s], printed.cg_acceleration[s]) << "segment " << s;
+    EXPECT_EQ(ev.angular_acceleration_b[s], printed.angular_acceleration_b[s]) << "segment " << s;
+    EXPECT_EQ(ev.orientation[s], printed.orientation[s]) << "segment " << s;
+  }
+  EXPECT_GT(ev.cg_acceleration[1].norm(), 1000.0) << "the head decelerating, in/s^2";
   EXPECT_TRUE(ev.contacts.interactions.empty()) << "the marks are cleared, nothing listed";
 }
 
@@ -161,6 +175,7 @@ TEST(TrialEvaluation, RecordsWhenThereIsADebugSink) {
   const auto [next, ev] = evaluate(occupant, c, EvaluationPurpose::Trial, true, &sink);
   EXPECT_EQ(ev.contacts.interactions.size(), 28u);
   for (const InteractionMemory& m : next.interactions) EXPECT_NE(m.law.permanent_set, -123.0);
+  for (int s = 0; s < kSegments; ++s) EXPECT_NE(ev.cg_acceleration[s], Vec3::Constant(-123.0));
 }
 
 }  // namespace

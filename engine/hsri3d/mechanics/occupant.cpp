@@ -230,6 +230,9 @@ void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
                                          "DEFINITE (CHECK MASSES AND MOMENTS OF INERTIA)",
                                          t));
   require_finite_accelerations(t, ev.zdd, ev.QG, ev.QT, ev.QC, ev.QB, ev.QJ);
+  // What the recording of an established point needs; a trial's accelerations are all the
+  // integrator reads of it (three 3 x 12 products saved in most evaluations).
+  if (purpose == EvaluationPurpose::Trial && !everything) return;
   for (int sgm = 0; sgm < kSegments; ++sgm) {
     const Segment sg = static_cast<Segment>(sgm);
     const PointKinematics& c = body.cg(sg);
