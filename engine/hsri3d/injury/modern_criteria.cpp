@@ -51,8 +51,10 @@ void evaluate_modern_criteria(const RunResult& run, const InjuryOptions& opt, In
 
   // Modern criteria, on the integrator's steps when recorded. Each channel is filtered only
   // when a criterion that is wanted reads it.
-  const std::vector<StepSample> fine =
-      run.steps.empty() ? injury_samples(run, InjuryBasis::PrintPoints) : run.steps;
+  // The run's steps read where they are (a copy of them was a tenth of this function).
+  std::vector<StepSample> from_points;
+  if (run.steps.empty()) from_points = injury_samples(run, InjuryBasis::PrintPoints);
+  const std::vector<StepSample>& fine = run.steps.empty() ? from_points : run.steps;
   if (fine.size() < 2) return;
   const std::string hc = opt.head_cfc ? fmt::format("CFC {}", opt.head_cfc) : "unfiltered";
   if (head_wanted) {

@@ -25,6 +25,8 @@ Series resultant(const std::vector<StepSample>& s, const std::function<Vec3(cons
   std::array<Series, 3> c;
   for (int i = 0; i < 3; ++i) {
     c[i] = channel(s, [&](const StepSample& p) { return v(p)[i] * scale; });
+    // The three components share their times, so their uniform step too: found once.
+    if (i == 0 && cfc != 0 && step == 0.0 && c[0].size() >= 2) step = uniform_step(c[0], cfc);
     c[i] = injury::filter_series(c[i], cfc, step);
   }
   Series r;
