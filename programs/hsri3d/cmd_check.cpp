@@ -13,7 +13,7 @@
 
 namespace {
 
-const hsri3d::cli::RegisterCommand check_command([](CLI::App& app) {
+const hsri3d::cli::RegisterCommand check_command("check", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("check",
                                  "Read a deck or scenario file and report what it holds or what is "
                                  "wrong with it (exit code 2 on a bad deck)");

@@ -18,7 +18,7 @@ struct CompareArgs {
   double min_within_one = 0.0, min_within_five = 0.0;
 };
 
-const RegisterCommand reg([](CLI::App& app) {
+const RegisterCommand reg("compare", [](CLI::App& app) {
   auto a = std::make_shared<CompareArgs>();
   CLI::App* sub = app.add_subcommand("compare", "Agreement of a run with printed reference tables");
   sub->add_option("deck", a->deck, "card deck or scenario (its first data deck is run)")

@@ -69,7 +69,7 @@ void convert(const ConvertArgs& a) {
   write_file_atomically(a.output, result);
 }
 
-const RegisterCommand convert_command([](CLI::App& app) {
+const RegisterCommand convert_command("convert", [](CLI::App& app) {
   auto args = std::make_shared<ConvertArgs>();
   auto* sub = app.add_subcommand(
       "convert",

@@ -101,7 +101,7 @@ void run(const CorrelateArgs& a) {
          kExitBelowGate);
 }
 
-const RegisterCommand reg([](CLI::App& app) {
+const RegisterCommand reg("correlate", [](CLI::App& app) {
   auto args = std::make_shared<CorrelateArgs>();
   CLI::App* sub = app.add_subcommand(
       "correlate", "Rate a run's channels against a test's by ISO/TS 18571 (ISO-MME or CSV)");

@@ -62,7 +62,7 @@ void run(const ExportArgs& a) {
   if (in.run) end_if_stopped(*in.run, a.run);
 }
 
-const RegisterCommand reg([](CLI::App& app) {
+const RegisterCommand reg("export", [](CLI::App& app) {
   auto args = std::make_shared<ExportArgs>();
   CLI::App* exp = app.add_subcommand("export", "Write a run's channels in a test-data format");
   exp->require_subcommand(1);

@@ -115,7 +115,7 @@ void channel_criteria(const InjuryArgs& a) {
   std::cout << fmt::format("peak = {:.3f} g at {:.5f} s\n", pk.value, pk.time);
 }
 
-const RegisterCommand reg([](CLI::App& app) {
+const RegisterCommand reg("injury", [](CLI::App& app) {
   auto a = std::make_shared<InjuryArgs>();
   CLI::App* sub = app.add_subcommand(
       "injury", "Injury data of a run (Table 15 pages 2-5, HIC, 3 ms clip), or of a CSV channel");

@@ -135,7 +135,7 @@ void run(const PictureArgs& a, bool relative_given) {
   }
 }
 
-const RegisterCommand reg([](CLI::App& app) {
+const RegisterCommand reg("picture", [](CLI::App& app) {
   auto a = std::make_shared<PictureArgs>();
   CLI::App* sub = app.add_subcommand(
       "picture", "Stick-figure pictures and movies of a run's movie file (3DP, report part 5)");

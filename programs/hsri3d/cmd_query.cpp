@@ -127,7 +127,7 @@ void run_query(const QueryOptions& o) {
   }
 }
 
-const hsri3d::cli::RegisterCommand query_command([](CLI::App& app) {
+const hsri3d::cli::RegisterCommand query_command("query", [](CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "query",
       "TALK3 (report 4.5): ask a finished run's results (CSV/JSON or summary file) for variables "

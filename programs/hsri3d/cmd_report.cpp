@@ -88,7 +88,7 @@ void run(const ReportArgs& a) {
   end_if_stopped(result, a.deck);
 }
 
-const RegisterCommand reg([](CLI::App& app) {
+const RegisterCommand reg("report", [](CLI::App& app) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* sub = app.add_subcommand(
       "report", "Run a deck and write a self-contained HTML report (charts, injury, 3D motion)");

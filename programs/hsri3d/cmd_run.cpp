@@ -124,7 +124,7 @@ int run(const RunArgs& a) {
   return exit_code;
 }
 
-const RegisterCommand reg([](CLI::App& app) {
+const RegisterCommand reg("run", [](CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "Run the simulator on a card deck (report parts 2, 4)");
   sub->add_option("deck", args->deck,

@@ -9,7 +9,7 @@
 namespace hsri3d::cli {
 namespace {
 
-const RegisterCommand schema_command([](CLI::App& app) {
+const RegisterCommand schema_command("schema", [](CLI::App& app) {
   auto markdown = std::make_shared<bool>(false);
   auto* sub = app.add_subcommand(
       "schema", "Print the JSON Schema of scenarios (or, --markdown, the table of their keys)");

@@ -191,7 +191,7 @@ void study_report(const std::string& path, const std::string& html,
   }
 }
 
-const cli::RegisterCommand study_command([](CLI::App& app) {
+const cli::RegisterCommand study_command("study", [](CLI::App& app) {
   auto* study = app.add_subcommand(
       "study",
       "Studies: many runs of a base scenario or deck over a design of experiments, into a "

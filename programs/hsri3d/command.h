@@ -14,13 +14,23 @@ namespace hsri3d::cli {
 
 using CommandSetup = std::function<void(CLI::App& app)>;
 
-inline std::vector<CommandSetup>& commands() {
-  static std::vector<CommandSetup> list;
+// A subcommand: its name and what adds it, with its options, to the program's App.
+struct Command {
+  std::string name;
+  CommandSetup setup;
+};
+
+inline std::vector<Command>& commands() {
+  static std::vector<Command> list;
   return list;
 }
 
+// `name` is the name the setup gives its subcommand (main adds only that subcommand when the
+// program is called with it; tests/cli/exit_codes_test.cpp calls every one).
 struct RegisterCommand {
-  explicit RegisterCommand(CommandSetup setup) { commands().push_back(std::move(setup)); }
+  RegisterCommand(std::string name, CommandSetup setup) {
+    commands().push_back({std::move(name), std::move(setup)});
+  }
 };
 
 // Ends the program with `code` (exit_codes.h) after printing `message` to stderr.

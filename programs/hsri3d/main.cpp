@@ -12,7 +12,17 @@ int main(int argc, char** argv) {
                ": HSRI three-dimensional crash victim simulator (report of 1971, re-implemented)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("hsri3d ") + HSRI3D_VERSION);
-  for (auto& setup : hsri3d::cli::commands()) setup(app);
+  // Called with a subcommand's name first (`hsri3d run deck`), the program adds that subcommand
+  // alone: adding the options of all twelve was 3.5 % of a run of the sample deck. Otherwise
+  // (`hsri3d --help`, a name misspelt) it adds all, for the list and the messages.
+  const hsri3d::cli::Command* named = nullptr;
+  if (argc > 1)
+    for (const auto& c : hsri3d::cli::commands())
+      if (c.name == argv[1]) named = &c;
+  if (named)
+    named->setup(app);
+  else
+    for (const auto& c : hsri3d::cli::commands()) c.setup(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

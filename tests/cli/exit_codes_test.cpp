@@ -72,12 +72,26 @@ fs::path ExitCodes::dir;
 
 const std::vector<std::string> kSubcommands = {"run",       "check",   "query",  "picture",
                                                "report",    "compare", "injury", "export mme",
-                                               "correlate", "convert"};
+                                               "correlate", "convert", "schema", "study"};
 
 TEST_F(ExitCodes, HelpAndVersionAreDone) {
   EXPECT_EQ(code("--version"), 0);
   EXPECT_EQ(code("--help"), 0);
   for (const auto& s : kSubcommands) EXPECT_EQ(code(s + " --help"), 0) << s;
+}
+
+// Called with a subcommand's name the program adds that subcommand alone (main.cpp): its help is
+// its own, and the program's help, with no subcommand named, still lists every one.
+TEST_F(ExitCodes, ASubcommandNamedFirstIsTheOneAdded) {
+  std::string all;
+  ASSERT_EQ(run_program("--help", all), 0);
+  for (const auto& s : kSubcommands) {
+    const std::string name = s.substr(0, s.find(' '));
+    EXPECT_NE(all.find("\n  " + name + " "), std::string::npos) << name << " in\n" << all;
+    std::string own;
+    ASSERT_EQ(run_program(name + " --help", own), 0) << name;
+    EXPECT_NE(own.find("hsri3d " + name), std::string::npos) << own;
+  }
 }
 
 TEST_F(ExitCodes, UsageErrorsAreBadInput) {
