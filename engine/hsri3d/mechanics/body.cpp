@@ -91,25 +91,17 @@ PointKinematics BodyKinematics::point(Segment s, const Vec3& r_b) const {
 
 void BodyKinematics::add_generalized_force(Segment s, const Vec3& r_b, const Vec3& F,
                                            Vec12& Q) const {
-  // J = (the c.g.'s Jacobian) + (the term of r_b in the segment's own angle columns). The c.g.'s
-  // Jacobian has the identity in the translation columns and, for the head and the legs, the
-  // torso's angle columns and their own (2.3.9); its other columns are zero.
-  const int i = static_cast<int>(s);
-  const Jac& J = cg_[i].jacobian;
-  const int c = angle_index(s);
-  Q.head<3>() += F;
-  if (s != Segment::Torso)
-    for (int k = 0; k < 3; ++k) {
-      Q[3 + k] += J.col(3 + k).dot(F);
-      Q[c + k] += J.col(c + k).dot(F);
-    }
-  const SegmentFrame& f = frames_[i];
-  for (int j = 0; j < 3; ++j) Q[c + j] += (f.euler.dA[j].transpose() * r_b).dot(F);
+  // One point: the sums of SegmentForceSums for a single force.
+  add_generalized_force_sum(s, F, r_b * F.transpose(), Q);
 }
 
 void BodyKinematics::add_generalized_force_sum(Segment s, const Vec3& F, const Mat3& G,
                                                Vec12& Q) const {
-  // As add_generalized_force, with (dA_j^T r_b) . F summed over the points as <dA_j, G>.
+  // J = (the c.g.'s Jacobian) + (the term of r_b in the segment's own angle columns). The c.g.'s
+  // Jacobian has the identity in the translation columns and, for the head and the legs, the
+  // torso's angle columns and their own (2.3.9); its other columns are zero. The term of r_b in
+  // own angle column j is dA_j^T r_b, and (dA_j^T r_b) . F = <dA_j, r_b F^T>: summed over the
+  // points, <dA_j, G>.
   const int i = static_cast<int>(s);
   const Jac& J = cg_[i].jacobian;
   const int c = angle_index(s);
