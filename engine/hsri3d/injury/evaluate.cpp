@@ -12,10 +12,8 @@ InjuryReport evaluate_injury(const RunResult& run, const InjuryOptions& opt) {
   r.options = opt;
   r.basis = (opt.basis == InjuryBasis::Steps && !run.steps.empty()) ? InjuryBasis::Steps
                                                                     : InjuryBasis::PrintPoints;
-  // On the steps, the run's own, read where they are; on the print points, made from them.
-  std::vector<StepSample> from_points;
-  if (r.basis == InjuryBasis::PrintPoints) from_points = injury_samples(run, r.basis);
-  const std::vector<StepSample>& s = r.basis == InjuryBasis::Steps ? run.steps : from_points;
+  std::vector<StepSample> from_points;  // on the steps, the run's own are read where they are
+  const std::vector<StepSample>& s = injury_samples(run, r.basis, from_points);
   r.samples = s.size();
   const InjuryTolerances& tol = m.tolerances;
   r.flexible_torso = tol.flexible_torso;

@@ -155,6 +155,10 @@ nlohmann::json injury_to_json(const InjuryReport& report);
 // PrintPoint: head acceleration rotated into head components with (2.3.3), forces summed per
 // ellipsoid over the interactions).
 std::vector<StepSample> injury_samples(const RunResult& run, InjuryBasis basis);
+// The same without a copy of the steps: the run's own when they are the samples, else those made
+// from the print points into `made`.
+const std::vector<StepSample>& injury_samples(const RunResult& run, InjuryBasis basis,
+                                              std::vector<StepSample>& made);
 // A StepSample built from one PrintPoint alone.
 StepSample sample_from_print_point(const Model& model, const PrintPoint& p);
 

@@ -53,8 +53,7 @@ void evaluate_modern_criteria(const RunResult& run, const InjuryOptions& opt, In
   // when a criterion that is wanted reads it.
   // The run's steps read where they are (a copy of them was a tenth of this function).
   std::vector<StepSample> from_points;
-  if (run.steps.empty()) from_points = injury_samples(run, InjuryBasis::PrintPoints);
-  const std::vector<StepSample>& fine = run.steps.empty() ? from_points : run.steps;
+  const std::vector<StepSample>& fine = injury_samples(run, InjuryBasis::Steps, from_points);
   if (fine.size() < 2) return;
   const std::string hc = opt.head_cfc ? fmt::format("CFC {}", opt.head_cfc) : "unfiltered";
   if (head_wanted) {

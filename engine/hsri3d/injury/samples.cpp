@@ -69,8 +69,16 @@ StepSample sample_from_print_point(const Model& model, const PrintPoint& p) {
 }
 
 std::vector<StepSample> injury_samples(const RunResult& run, InjuryBasis basis) {
+  std::vector<StepSample> made;
+  const std::vector<StepSample>& s = injury_samples(run, basis, made);
+  if (&s == &made) return made;
+  return s;
+}
+
+const std::vector<StepSample>& injury_samples(const RunResult& run, InjuryBasis basis,
+                                              std::vector<StepSample>& out) {
   if (basis == InjuryBasis::Steps && !run.steps.empty()) return run.steps;
-  std::vector<StepSample> out;
+  out.clear();
   out.reserve(run.points.size());
   for (const auto& p : run.points) {
     // the step sample recorded at this print time, when the run has one
