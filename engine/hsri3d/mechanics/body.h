@@ -125,7 +125,6 @@ void mass_matrix_and_velocity_terms(const BodyKinematics& k, Mat12& M, Vec12& QT
 // Gravity (2.3.14): Q_G = g sum_n m_n J_n^T K (K points down, potential -g sum m_n z_n).
 Vec12 gravity_force(const BodyKinematics& k, double g);
 
-// Kinetic energy of each segment (2.3.4), (2.3.7): translational and rotational.
 // Forces applied at points of the segments, summed per segment, so that their generalized force
 // is formed once an evaluation: J^T F summed over the points of a segment is J_cg^T (the sum of
 // F) plus, in the segment's own angle columns, the sum over a, b of dA_j(a, b) G(a, b), with
@@ -153,6 +152,7 @@ class SegmentForceSums {
   std::array<bool, kSegments> any_{};
 };
 
+// Kinetic energy of each segment (2.3.4), (2.3.7): translational and rotational.
 struct SegmentEnergy {
   std::array<double, kSegments> translational{};
   std::array<double, kSegments> rotational{};
