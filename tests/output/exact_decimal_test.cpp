@@ -16,6 +16,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace hsri3d {
 namespace {
@@ -202,6 +203,29 @@ TEST(ExactDecimal, ExactTiesGoToEven) {
   ASSERT_TRUE(significant_digits(9.5, 1, q, e));
   EXPECT_EQ(q, 1u);  // 9|.5 rounds to even 10: one digit more, 1 x 10^1
   EXPECT_EQ(e, 1);
+}
+
+TEST(ExactDecimal, PutDigitsAsToCharsWritesThemWithZerosInFront) {
+  // Every number of digits (1 .. 20, the largest 64-bit value included), each width up to 20.
+  std::mt19937_64 rng(3);
+  std::vector<std::uint64_t> values{
+      0, 5, 10, 99, 100, 101, std::numeric_limits<std::uint64_t>::max()};
+  for (std::uint64_t p = 10; p != 0 && p <= 1000000000000000000ULL; p *= 10) {
+    values.push_back(p - 1);
+    values.push_back(p);
+    values.push_back(p + rng() % p);
+  }
+  for (const std::uint64_t n : values)
+    for (int width = 0; width <= 20; ++width) {
+      char expect[32];
+      const auto r = std::to_chars(expect, expect + sizeof expect, n);
+      std::string want(expect, r.ptr);
+      if (static_cast<int>(want.size()) < width)
+        want.insert(0, static_cast<std::size_t>(width) - want.size(), '0');
+      char got[32];
+      char* end = put_digits(got, n, width);
+      EXPECT_EQ(std::string(got, end), want) << n << " width " << width;
+    }
 }
 
 }  // namespace

@@ -100,6 +100,35 @@ bool fixed_decimals(double a, int decimals, std::uint64_t& scaled) {
   return true;
 }
 
+char* put_digits(char* o, std::uint64_t n, int width) {
+  // Two digits a division: half the divisions of one at a time (the digits were a third of the
+  // results file's rounding).
+  static constexpr char kPairs[] =
+      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+      "8081828384858687888990919293949596979899";
+  // The digits of n, from its bit width: log10 2 ~ 1233 / 2^12 gives floor(log10 n) or one
+  // less, and one comparison settles it (a 64-bit n has at most 20; n = 0 has one).
+  const int guess = static_cast<int>((std::bit_width(n | 1) * 1233) >> 12);
+  const int digits = std::max(1, guess + (n >= kPowersOfTen[guess] ? 1 : 0));
+  const int zeros = width > digits ? width - digits : 0;
+  for (int i = 0; i < zeros; ++i) *o++ = '0';
+  char* const end = o + digits;
+  char* d = end;  // written from the last digit
+  for (; n >= 100; n /= 100) {
+    const std::uint64_t pair = 2 * (n % 100);
+    *--d = kPairs[pair + 1];
+    *--d = kPairs[pair];
+  }
+  if (n >= 10) {
+    *--d = kPairs[2 * n + 1];
+    *--d = kPairs[2 * n];
+  } else {
+    *--d = static_cast<char>('0' + n);
+  }
+  return end;
+}
+
 bool ten_digits(double v, TenDigits& out) {
   char* o = out.text;
   if (v == 0.0) {  // "%.10g" of zero: "0", or "-0" with its sign, which reads back as itself
@@ -127,21 +156,9 @@ bool ten_digits(double v, TenDigits& out) {
       k >= 0 ? static_cast<double>(m) * kExactPowers[k] : static_cast<double>(m) / kExactPowers[-k];
   out.value = negative ? -magnitude : magnitude;
 
-  // The layout of "%.10g": fixed when -4 <= exponent < 10, else d.ddde[+-]xx.
-  // Two digits at a time from a table of the hundred pairs: half the divisions (the digits were
-  // a third of the results file's rounding).
-  static constexpr char kPairs[] =
-      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-      "8081828384858687888990919293949596979899";
+  // The layout of "%.10g": fixed when -4 <= exponent < 10, else d.ddde[+-]xx. m has nd digits.
   char ds[10] = {};
-  int left = nd;  // digits still to write, from the last
-  for (; left >= 2; left -= 2, m /= 100) {
-    const std::uint64_t pair = 2 * (m % 100);
-    ds[left - 2] = kPairs[pair];
-    ds[left - 1] = kPairs[pair + 1];
-  }
-  if (left == 1) ds[0] = static_cast<char>('0' + m);
+  put_digits(ds, m, nd);
   if (negative) *o++ = '-';
   if (exponent >= -4 && exponent < 10) {
     if (exponent < 0) {

@@ -42,6 +42,11 @@ bool significant_digits(double a, int precision, std::uint64_t& digits, int& exp
 // a (finite, 0 <= a < 1e10) times 10^decimals (0 .. 9) rounded to an integer.
 bool fixed_decimals(double a, int decimals, std::uint64_t& scaled);
 
+// Writes the decimal digits of n at o, at least `width` of them (zeros in front; width <= 20),
+// two at a time from a table of the hundred pairs, and returns the end (the digits of
+// ten_digits and of the printed pages' F and E fields).
+char* put_digits(char* o, std::uint64_t n, int width);
+
 // A value to 10 significant digits, as the results files hold it (output/results_csv.h rounds
 // every channel value of every print point so): the text printf's "%.10g" writes and the double
 // that text reads back as, by one correctly rounded operation on the digits.

@@ -45,20 +45,6 @@ std::string printed_digits(double value, std::chars_format format, int precision
   return buf;
 }
 
-// Writes the digits of n at o, at least `width` of them (zeros in front; width <= 20), and
-// returns the end. The formats below build their text in a buffer of this kind and make their
-// string once: a character appended to a string at a time cost a third of the printed pages.
-char* put_digits(char* o, std::uint64_t n, int width) {
-  char buf[20];
-  int k = 0;
-  do {
-    buf[k++] = static_cast<char>('0' + n % 10);
-    n /= 10;
-  } while (n != 0 || k < width);
-  while (k > 0) *o++ = buf[--k];
-  return o;
-}
-
 }  // namespace
 
 std::string format_fixed(double value, int decimals) {
@@ -69,6 +55,8 @@ std::string format_fixed(double value, int decimals) {
   if (fixed_decimals(std::abs(value), decimals, scaled)) {
     // printf's %.*f from the rounded integer: the sign even when the digits are all zero
     // ("-0.00"), the integer part, the point and exactly `decimals` decimals.
+    // Built in a buffer and made a string once: a character appended to a string at a time cost
+    // a third of the printed pages.
     char buf[32];  // sign, up to 10 integer digits, the point, up to 9 decimals
     char* o = buf;
     if (std::signbit(value)) *o++ = '-';
