@@ -20,23 +20,23 @@ void BM_InjuryEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_InjuryEvaluation)->Unit(benchmark::kMicrosecond);
 
-// The head resultant in g at every established step, as evaluate_injury gives it to HIC.
-injury::Series head_resultant() {
-  injury::Series s;
-  for (const StepSample& p : sample_run().steps) {
-    s.t.push_back(p.time);
-    s.x.push_back(p.head_acceleration_b.norm() / kStandardGravity);
-  }
-  return s;
-}
-
-void BM_Hic(benchmark::State& state, double window) {
-  const injury::Series s = head_resultant();
+// HIC of `s` over windows up to `window`, timed.
+void time_hic(benchmark::State& state, const injury::Series& s, double window) {
   for (auto _ : state) {
     const injury::HicResult h = injury::hic(s, window);
     benchmark::DoNotOptimize(h.value);
   }
   state.counters["samples"] = double(s.size());
+}
+
+// The head resultant in g at every established step, unfiltered.
+void BM_Hic(benchmark::State& state, double window) {
+  injury::Series s;
+  for (const StepSample& p : sample_run().steps) {
+    s.t.push_back(p.time);
+    s.x.push_back(p.head_acceleration_b.norm() / kStandardGravity);
+  }
+  time_hic(state, s, window);
 }
 BENCHMARK_CAPTURE(BM_Hic, HIC15, 0.015)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Hic, HIC36, 0.036)->Unit(benchmark::kMicrosecond);
@@ -45,14 +45,11 @@ BENCHMARK_CAPTURE(BM_Hic, HIC36, 0.036)->Unit(benchmark::kMicrosecond);
 // filtered with CFC 1000 on the uniform step of InjuryOptions (0.1 ms: 2001 samples in 0.2 s).
 void BM_HicFiltered(benchmark::State& state, double window) {
   const InjuryOptions opt;
-  const injury::Series s = injury::resultant(
-      sample_run().steps, [](const StepSample& p) { return p.head_acceleration_b; },
-      1.0 / kStandardGravity, opt.head_cfc, opt.filter_step);
-  for (auto _ : state) {
-    const injury::HicResult h = injury::hic(s, window);
-    benchmark::DoNotOptimize(h.value);
-  }
-  state.counters["samples"] = double(s.size());
+  time_hic(state,
+           injury::resultant(
+               sample_run().steps, [](const StepSample& p) { return p.head_acceleration_b; },
+               1.0 / kStandardGravity, opt.head_cfc, opt.filter_step),
+           window);
 }
 BENCHMARK_CAPTURE(BM_HicFiltered, HIC15, 0.015)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_HicFiltered, HIC36, 0.036)->Unit(benchmark::kMicrosecond);
