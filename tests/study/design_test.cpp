@@ -86,6 +86,46 @@ TEST(Distributions, QuantilesOfEachKind) {
   EXPECT_NEAR(t.quantile(0.5), normal_quantile(0.5 * (0.5 + normal_cdf(2.0))), 1e-14);
 }
 
+TEST(Normal, QuantileFiniteDownToTheLeastDouble) {
+  // Deep in the tail (references by bisection on erfc).
+  EXPECT_NEAR(normal_quantile(1e-300), -37.04709629936121, 1e-12);
+  EXPECT_NEAR(normal_quantile(1e-310), -37.66306033194953, 1e-9);  // p is subnormal
+  // At the least double the Halley step's exp(x^2 / 2) overflows while Phi(x) - p does not
+  // vanish: the step was NaN; Acklam's value is kept.
+  const double x = normal_quantile(4.9e-324);
+  EXPECT_TRUE(std::isfinite(x));
+  EXPECT_LT(x, -37.66);
+  EXPECT_GT(x, -39.0);
+}
+
+TEST(Distributions, TruncatedNormalFarInATail) {
+  // Bounds both above the mean, 9 and 10 sd: Phi of both rounds to 1, and the old form gave
+  // the upper bound for every u. Through the upper tail, the median is where Q is halfway
+  // between Q(9) and Q(10).
+  const Distribution t{Distribution::Kind::TruncatedNormal, 0, 1, 9, 10};
+  const double median = t.quantile(0.5);
+  const double q9 = normal_cdf(-9.0), q10 = normal_cdf(-10.0);
+  EXPECT_NEAR(normal_cdf(-median) / (0.5 * (q9 + q10)), 1.0, 1e-12);
+  EXPECT_GT(median, 9.0);
+  EXPECT_LT(median, 9.2);  // the density falls as exp(-9 z): the median is about ln 2 / 9 above
+  EXPECT_NEAR(t.quantile(1e-12), 9.0, 1e-9);
+  EXPECT_NEAR(t.quantile(1.0 - 1e-12), 10.0, 1e-6);
+  // Its mirror image below the mean (Phi keeps its digits there).
+  const Distribution m{Distribution::Kind::TruncatedNormal, 0, 1, -10, -9};
+  EXPECT_NEAR(m.quantile(0.5), -median, 1e-12);
+  // Beyond 38.5 sd Phi is 0 at both bounds: the exponential of rate 40 from the nearer bound,
+  // ln 2 / 40 above it at the median (the exact median is within 1 / 40^3 of it), and mirrored.
+  const Distribution far{Distribution::Kind::TruncatedNormal, 100, 2, 180, 182};
+  EXPECT_NEAR(far.quantile(0.5), 180 + 2 * std::log(2.0) / 40, 2 * 1.0 / (40.0 * 40 * 40));
+  EXPECT_NEAR(far.quantile(1e-12), 180.0, 1e-9);
+  EXPECT_LE(far.quantile(kGreatestDraw), 182.0);
+  const Distribution below{Distribution::Kind::TruncatedNormal, 100, 2, 18, 20};
+  EXPECT_NEAR(below.quantile(0.5), 20 - 2 * std::log(2.0) / 40, 2 * 1.0 / (40.0 * 40 * 40));
+  // Bounds closer than Phi's digits: uniform between them.
+  const Distribution narrow{Distribution::Kind::TruncatedNormal, 0, 1, 1.0, 1.0 + 1e-15};
+  EXPECT_NEAR(narrow.quantile(0.25), 1.0 + 0.25e-15, 2e-16);
+}
+
 TEST(RandomNumbers, ReproducibleAndInTheOpenInterval) {
   Random a(42), b(42), c(43);
   double sum = 0;
@@ -199,6 +239,21 @@ TEST(Plan, DesignsWithoutRunsOrDistributionsAreErrors) {
   s = two_parameter_study(Design::Kind::Grid, 0);
   s.parameters[0].levels.clear();
   EXPECT_THROW(plan_runs(s), StudyError);
+}
+
+TEST(Plan, AValueNotFiniteIsAnErrorNamingTheParameter) {
+  // A Study built in code, not read (the reader refuses these ends already): e^1000 overflows.
+  Study s = two_parameter_study(Design::Kind::MonteCarlo, 3);
+  s.parameters[1].name = "stiffness";
+  s.parameters[1].distribution = Distribution{Distribution::Kind::Lognormal, 1000, 1, 0, 0};
+  try {
+    plan_runs(s);
+    ADD_FAILURE() << "planned";
+  } catch (const StudyError& e) {
+    EXPECT_NE(std::string(e.what()).find("stiffness's distribution gives inf at the probability"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Shards, SlicesCoverEveryRunOnce) {

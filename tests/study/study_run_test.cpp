@@ -85,6 +85,20 @@ TEST(StudyFile, ErrorsNameTheLineAndKey) {
                        0),
             0u)
       << crit;
+  // Distributions whose values a double cannot hold: e^(700 + 8.2 sigma) at the greatest draw
+  // (e^(700 - 8.2 sigma) at the least is finite), and a uniform range whose width overflows.
+  EXPECT_EQ(error_of(study_text(
+                "  k: {path: contacts.seat_cushion.k1, distribution: {lognormal: {mu: 700, "
+                "sigma: 2}}}\n",
+                "{type: monte_carlo, runs: 2}")),
+            "s.yaml:4:53: parameters.k.distribution: its values reach inf at the probability 1 - "
+            "2^-53, the greatest a design draws; a value must lie within +-1.8e308 (a double): "
+            "narrow the distribution");
+  EXPECT_EQ(error_of(study_text("  k: {path: contacts.seat_cushion.k1, range: [-1e308, 1e308]}\n",
+                                "{type: sobol, runs: 2}")),
+            "s.yaml:4:46: parameters.k.range: its values reach inf at the probability 2^-54, the "
+            "least a design draws; a value must lie within +-1.8e308 (a double): narrow the "
+            "distribution");
   // Unknown keys, with the nearest one.
   EXPECT_EQ(error_of(study_text("  k: {path: contacts.seat_cushion.k1, rnage: [1, 2]}\n",
                                 "{type: sobol, runs: 2}")),

@@ -98,7 +98,9 @@ std::vector<double> SobolSequence::point(std::uint64_t index) const {
 
 double Random::uniform() {
   const std::uint64_t top = engine_() >> 11;  // 53 bits
-  return (static_cast<double>(top) + 0.5) * 0x1.0p-53;
+  // x + 0.5 needs 54 bits from 2^52 on and is rounded to an even whole number: the greatest x
+  // would give exactly 1, so that one value is kept below 1.
+  return std::min((static_cast<double>(top) + 0.5) * 0x1.0p-53, kGreatestDraw);
 }
 
 std::uint64_t Random::below(std::uint64_t n) {
@@ -157,7 +159,10 @@ double normal_quantile(double p) {
   // Above 1/2, Phi(x) - p is formed as (1 - p) - Q(x), both small, without cancellation.
   const double e = p < 0.5 ? normal_cdf(x) - p : (1.0 - p) - 0.5 * std::erfc(x / std::sqrt(2.0));
   const double u = e * std::sqrt(2.0 * std::numbers::pi) * std::exp(0.5 * x * x);
-  return x - u / (1.0 + 0.5 * x * u);
+  // Below p = 1e-300 or so, exp(x^2 / 2) overflows while e is 0 or nearly: the step would be NaN,
+  // and Acklam's value (1e-9 relative) is kept.
+  const double step = u / (1.0 + 0.5 * x * u);
+  return std::isfinite(step) ? x - step : x;
 }
 
 double Distribution::quantile(double u) const {
@@ -169,10 +174,25 @@ double Distribution::quantile(double u) const {
     case Kind::Lognormal:
       return std::exp(a + b * normal_quantile(u));
     case Kind::TruncatedNormal: {
-      // The inverse of the normal distribution restricted to [min, max] (Phi of the bounds).
-      const double lo = normal_cdf((min - a) / b), hi = normal_cdf((max - a) / b);
-      const double x = a + b * normal_quantile(lo + u * (hi - lo));
-      return std::clamp(x, min, max);
+      // The inverse of the normal distribution restricted to [min, max]. Phi rounds to 1 from
+      // 8.3 standard deviations above the mean on, so bounds both above the mean are mapped
+      // through the upper tail Q(z) = Phi(-z), the mirror image, which keeps its digits there.
+      const bool upper = min > a;
+      const double z_near = upper ? (min - a) / b : (a - max) / b;  // mirrored below the mean
+      const double z_far = upper ? (max - a) / b : (a - min) / b;
+      const double p_near = normal_cdf(-z_near), p_far = normal_cdf(-z_far);
+      if (p_near > p_far) {
+        const double t = normal_quantile(p_far + (upper ? 1.0 - u : u) * (p_near - p_far));
+        return std::clamp(upper ? a - b * t : a + b * t, min, max);
+      }
+      // Phi does not tell the bounds apart: both beyond 38 standard deviations (Phi is 0), or
+      // closer than its digits. The density there is exp(-z^2 / 2) ~ exp(-z_near s) at s
+      // standard deviations from the nearer bound: an exponential of rate z_near cut at the
+      // farther bound (uniform when the rate times the width is nothing).
+      const double w = z_far - z_near, f = upper ? u : 1.0 - u;
+      const double s =
+          z_near * w > 1e-12 ? -std::log1p(f * std::expm1(-z_near * w)) / z_near : f * w;
+      return std::clamp(upper ? min + b * s : max - b * s, min, max);
     }
   }
   return a;
@@ -185,7 +205,8 @@ std::vector<std::vector<double>> latin_hypercube(std::int64_t runs, int dimensio
     const std::vector<std::size_t> perm = rng.permutation(n);
     for (std::size_t i = 0; i < n; ++i)
       u[i][static_cast<std::size_t>(d)] =
-          (static_cast<double>(perm[i]) + rng.uniform()) / static_cast<double>(n);
+          std::clamp((static_cast<double>(perm[i]) + rng.uniform()) / static_cast<double>(n),
+                     kLeastDraw, kGreatestDraw);
   }
   return u;
 }

@@ -33,8 +33,9 @@ class SobolSequence {
 class Random {
  public:
   explicit Random(std::uint64_t seed) : engine_(seed) {}
-  double uniform();                      // (x + 0.5) / 2^53 of the top 53 bits: never 0 or 1
-  std::uint64_t below(std::uint64_t n);  // uniform in [0, n), by rejection
+  // (x + 0.5) / 2^53 of the top 53 bits x, in [kLeastDraw, kGreatestDraw] (study.h).
+  double uniform();
+  std::uint64_t below(std::uint64_t n);                 // uniform in [0, n), by rejection
   std::vector<std::size_t> permutation(std::size_t n);  // Fisher-Yates
 
  private:
@@ -47,7 +48,8 @@ double normal_quantile(double p);
 double normal_cdf(double x);
 
 // Latin hypercube: `runs` points in (0, 1)^d with exactly one point in each of the `runs`
-// equal strata of every dimension (stratum i holds (perm[i] + u) / runs).
+// equal strata of every dimension (stratum i holds (perm[i] + u) / runs, kept in
+// [kLeastDraw, kGreatestDraw]).
 std::vector<std::vector<double>> latin_hypercube(std::int64_t runs, int dimensions, Random& rng);
 
 // The runs of a study's design, numbered from 1, in the parameters' units. Throws StudyError

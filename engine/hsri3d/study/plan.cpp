@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "hsri3d/study/design.h"
 
 namespace hsri3d::study {
@@ -29,9 +31,19 @@ PlannedRun run_of(std::int64_t number, std::vector<double> values) {
   return r;
 }
 
+// The parameters' values at the design's point u. The study reader refuses a distribution whose
+// ends are not finite; a Study built in code (a test, a program on the library) comes here unread,
+// so a value that is not finite is refused here too, naming the parameter.
 std::vector<double> quantiles(const Study& s, const std::vector<double>& u) {
   std::vector<double> v(u.size());
-  for (std::size_t j = 0; j < u.size(); ++j) v[j] = s.parameters[j].distribution->quantile(u[j]);
+  for (std::size_t j = 0; j < u.size(); ++j) {
+    const Parameter& p = s.parameters[j];
+    v[j] = p.distribution->quantile(u[j]);
+    if (!std::isfinite(v[j]))
+      throw StudyError(p.where, fmt::format("{}'s distribution gives {} at the probability {:g}: "
+                                            "a value must be finite",
+                                            p.name, v[j], u[j]));
+  }
   return v;
 }
 

@@ -220,6 +220,20 @@ Parameter Reader::parameter(const YAML::Node& key_node, const YAML::Node& n,
     p.distribution = Distribution{Distribution::Kind::Uniform, r[0], r[1], 0, 0};
   }
   if (n["distribution"]) p.distribution = distribution(n["distribution"], key + ".distribution");
+  if (p.distribution) {
+    // Every value a design draws lies between these two quantiles (the quantile rises with the
+    // probability), so a distribution whose ends are finite plans finite values only.
+    const YAML::Node where = n["range"] ? n["range"] : n["distribution"];
+    const std::string k = key + (n["range"] ? ".range" : ".distribution");
+    for (const bool least : {true, false}) {
+      const double v = p.distribution->quantile(least ? kLeastDraw : kGreatestDraw);
+      if (!std::isfinite(v))
+        fail(where, k,
+             fmt::format("its values reach {} at the probability {}, the {} a design draws; a "
+                         "value must lie within +-1.8e308 (a double): narrow the distribution",
+                         v, least ? "2^-54" : "1 - 2^-53", least ? "least" : "greatest"));
+    }
+  }
   if (n["levels"]) {
     p.levels = numbers(n["levels"], key + ".levels");
     if (p.levels.empty()) fail(n["levels"], key + ".levels", "a grid needs at least one level");
