@@ -69,22 +69,23 @@ void convert(const ConvertArgs& a) {
   write_file_atomically(a.output, result);
 }
 
-const RegisterCommand convert_command("convert", [](CLI::App& app) {
-  auto args = std::make_shared<ConvertArgs>();
-  auto* sub = app.add_subcommand(
-      "convert",
-      "Convert a card deck to a scenario (YAML) or a scenario to a card deck; OUT's extension "
-      "(.yaml/.yml or another) says which");
-  sub->add_option("input", args->input, "card deck or scenario")->required();
-  sub->add_option("-o,--output", args->output, "output file: .yaml/.yml a scenario, else a deck")
-      ->required();
-  sub->add_option("--units", args->units,
-                  "units of a scenario written: report (in, lb, s, deg; default) or si")
-      ->check(CLI::IsMember({"report", "si"}));
-  sub->add_option("--unit", args->unit_files,
-                  "map logical unit N (0-9) of Q cards to FILE: N=FILE");
-  sub->callback([args] { convert(*args); });
-});
+const RegisterCommand convert_command(
+    "convert",
+    "Convert a card deck to a scenario (YAML) or a scenario to a card deck; OUT's extension "
+    "(.yaml/.yml or another) says which",
+    [](CLI::App* sub) {
+      auto args = std::make_shared<ConvertArgs>();
+      sub->add_option("input", args->input, "card deck or scenario")->required();
+      sub->add_option("-o,--output", args->output,
+                      "output file: .yaml/.yml a scenario, else a deck")
+          ->required();
+      sub->add_option("--units", args->units,
+                      "units of a scenario written: report (in, lb, s, deg; default) or si")
+          ->check(CLI::IsMember({"report", "si"}));
+      sub->add_option("--unit", args->unit_files,
+                      "map logical unit N (0-9) of Q cards to FILE: N=FILE");
+      sub->callback([args] { convert(*args); });
+    });
 
 }  // namespace
 }  // namespace hsri3d::cli

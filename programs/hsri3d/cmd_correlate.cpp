@@ -101,30 +101,31 @@ void run(const CorrelateArgs& a) {
          kExitBelowGate);
 }
 
-const RegisterCommand reg("correlate", [](CLI::App& app) {
-  auto args = std::make_shared<CorrelateArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "correlate", "Rate a run's channels against a test's by ISO/TS 18571 (ISO-MME or CSV)");
-  sub->add_option("run", args->run, "Results CSV/JSON, or a deck (which is then run)")->required();
-  sub->add_option("test", args->test, "ISO-MME data set (folder, .mme, .zip) or CSV file")
-      ->required();
-  sub->add_option("--map", args->map, "Mapping file: \"OUR CHANNEL = TEST CHANNEL\" per line");
-  sub->add_option("-o,--report", args->report, "HTML report with the test curves overlaid");
-  sub->add_option("--json", args->json, "Ratings as JSON");
-  sub->add_flag("--summary", args->summary,
-                "Also put the ratings into RUN, the run's JSON summary (key \"correlation\")");
-  sub->add_option("--deck-number", args->deck_number, "Which deck of the file (default 1)");
-  sub->add_option("--start", args->start, "Start of the interval of evaluation, s");
-  sub->add_option("--end", args->end, "End of the interval of evaluation, s");
-  sub->add_option("--min-rating", args->min_rating,
-                  "Exit 4 when any channel's rating is below this (0-1)")
-      ->check(CLI::Range(0.0, 1.0));
-  sub->add_flag("--no-match-filter", args->no_match_filter,
-                "Do not filter our channel with the test channel's CFC");
-  sub->add_option("--position", args->position, "Seat position digit of our codes (default 1)");
-  sub->add_option("--bundle", args->bundle, "Front-end bundle of the report");
-  sub->callback([args] { run(*args); });
-});
+const RegisterCommand reg(
+    "correlate", "Rate a run's channels against a test's by ISO/TS 18571 (ISO-MME or CSV)",
+    [](CLI::App* sub) {
+      auto args = std::make_shared<CorrelateArgs>();
+      sub->add_option("run", args->run, "Results CSV/JSON, or a deck (which is then run)")
+          ->required();
+      sub->add_option("test", args->test, "ISO-MME data set (folder, .mme, .zip) or CSV file")
+          ->required();
+      sub->add_option("--map", args->map, "Mapping file: \"OUR CHANNEL = TEST CHANNEL\" per line");
+      sub->add_option("-o,--report", args->report, "HTML report with the test curves overlaid");
+      sub->add_option("--json", args->json, "Ratings as JSON");
+      sub->add_flag("--summary", args->summary,
+                    "Also put the ratings into RUN, the run's JSON summary (key \"correlation\")");
+      sub->add_option("--deck-number", args->deck_number, "Which deck of the file (default 1)");
+      sub->add_option("--start", args->start, "Start of the interval of evaluation, s");
+      sub->add_option("--end", args->end, "End of the interval of evaluation, s");
+      sub->add_option("--min-rating", args->min_rating,
+                      "Exit 4 when any channel's rating is below this (0-1)")
+          ->check(CLI::Range(0.0, 1.0));
+      sub->add_flag("--no-match-filter", args->no_match_filter,
+                    "Do not filter our channel with the test channel's CFC");
+      sub->add_option("--position", args->position, "Seat position digit of our codes (default 1)");
+      sub->add_option("--bundle", args->bundle, "Front-end bundle of the report");
+      sub->callback([args] { run(*args); });
+    });
 
 }  // namespace
 }  // namespace hsri3d::cli

@@ -62,26 +62,28 @@ void run(const ExportArgs& a) {
   if (in.run) end_if_stopped(*in.run, a.run);
 }
 
-const RegisterCommand reg("export", [](CLI::App& app) {
-  auto args = std::make_shared<ExportArgs>();
-  CLI::App* exp = app.add_subcommand("export", "Write a run's channels in a test-data format");
-  exp->require_subcommand(1);
-  CLI::App* sub = exp->add_subcommand(
-      "mme", "An ISO/TS 13499 (ISO-MME) data set of the occupant channels, SI units");
-  sub->add_option("run", args->run, "Results CSV/JSON, or a deck (which is then run)")->required();
-  sub->add_option("-o,--output", args->output, "Folder of the data set")->required();
-  sub->add_option("--name", args->name, "Test number and file stem (default: the folder's name)");
-  sub->add_option("--deck-number", args->deck_number, "Which deck of the file (default 1)");
-  sub->add_option("--rate", args->rate, "Sampling rate, Hz (default 10000)")
-      ->check(CLI::PositiveNumber);
-  sub->add_flag("--filter", args->filter,
-                "Filter each channel with its class (SAE J211 / ISO 6487; docs/test-data.md)");
-  sub->add_option("--position", args->position,
-                  "Seat position digit of the channel codes (default 1, front left)");
-  sub->add_option("--digits", args->digits, "Significant digits of the values (default 9)")
-      ->check(CLI::Range(3, 17));
-  sub->callback([args] { run(*args); });
-});
+const RegisterCommand reg(
+    "export", "Write a run's channels in a test-data format", [](CLI::App* exp) {
+      auto args = std::make_shared<ExportArgs>();
+      exp->require_subcommand(1);
+      CLI::App* sub = exp->add_subcommand(
+          "mme", "An ISO/TS 13499 (ISO-MME) data set of the occupant channels, SI units");
+      sub->add_option("run", args->run, "Results CSV/JSON, or a deck (which is then run)")
+          ->required();
+      sub->add_option("-o,--output", args->output, "Folder of the data set")->required();
+      sub->add_option("--name", args->name,
+                      "Test number and file stem (default: the folder's name)");
+      sub->add_option("--deck-number", args->deck_number, "Which deck of the file (default 1)");
+      sub->add_option("--rate", args->rate, "Sampling rate, Hz (default 10000)")
+          ->check(CLI::PositiveNumber);
+      sub->add_flag("--filter", args->filter,
+                    "Filter each channel with its class (SAE J211 / ISO 6487; docs/test-data.md)");
+      sub->add_option("--position", args->position,
+                      "Seat position digit of the channel codes (default 1, front left)");
+      sub->add_option("--digits", args->digits, "Significant digits of the values (default 9)")
+          ->check(CLI::Range(3, 17));
+      sub->callback([args] { run(*args); });
+    });
 
 }  // namespace
 }  // namespace hsri3d::cli

@@ -115,71 +115,74 @@ void channel_criteria(const InjuryArgs& a) {
   std::cout << fmt::format("peak = {:.3f} g at {:.5f} s\n", pk.value, pk.time);
 }
 
-const RegisterCommand reg("injury", [](CLI::App& app) {
-  auto a = std::make_shared<InjuryArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "injury", "Injury data of a run (Table 15 pages 2-5, HIC, 3 ms clip), or of a CSV channel");
-  sub->add_option("deck", a->deck, "card deck or scenario (its first data deck is run)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--basis", a->basis, "samples of the report's quantities: steps or print")
-      ->check(CLI::IsMember({"steps", "print"}));
-  sub->add_option("--severity", a->severity,
-                  "severity index of the head resultant or of its A-P component (1971 STASH)")
-      ->check(CLI::IsMember({"resultant", "ap"}));
-  sub->add_option("--head-pitch", a->head_pitch,
-                  "page 4 head pitch acceleration: euler (pitch angle, as the report) or body (j2)")
-      ->check(CLI::IsMember({"euler", "body"}));
-  sub->add_option("--crossing", a->crossing,
-                  "start of a magnitude excursion: linear or 1971 (the report's EXCES arithmetic)")
-      ->check(CLI::IsMember({"linear", "1971"}));
-  sub->add_flag("--as-1971", a->as_1971,
-                "as the 1971 program: --basis print --crossing 1971 --severity ap");
-  sub->add_option("--json", a->json, "write the machine-readable summary here");
-  sub->add_option("--csv", a->csv, "criteria of one channel of this CSV file instead of a run")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--column", a->column, "channel column (acceleration; times --scale gives g)");
-  sub->add_option("--time-column", a->time_column, "time column, s (default t)");
-  sub->add_option("--scale", a->scale, "factor to g (1/386.4 for in/s^2)");
-  sub->add_option("--cfc", a->cfc, "SAE J211/1 channel class 60, 180, 600, 1000 (0: none)")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--filtered", a->filtered, "write the filtered channel as CSV here");
-  sub->callback([a] {
-    if (!a->csv.empty()) {
-      if (a->column.empty()) fail("--csv needs --column", kExitBadInput);
-      channel_criteria(*a);
-      return;
-    }
-    if (a->deck.empty()) fail("give a DECK or --csv FILE --column NAME", kExitBadInput);
-    DeckSet set;
-    try {
-      set = read_model_file(a->deck);
-    } catch (const DeckError& e) {
-      for (const auto& d : e.diagnostics()) std::cerr << d.text() << '\n';
-      fail("bad deck; nothing run", kExitBadInput);
-    }
-    if (set.decks.empty()) fail(a->deck + ": no data deck", kExitBadInput);
-    const RunResult r = simulate(set.decks.front());
-    InjuryOptions o;
-    o.basis = a->basis == "print" || a->as_1971 ? InjuryBasis::PrintPoints : InjuryBasis::Steps;
-    o.severity_from_resultant = a->severity == "resultant" && !a->as_1971;
-    o.head_pitch = a->head_pitch == "euler" ? HeadPitch::EulerAngle : HeadPitch::BodyAxis;
-    o.crossing = a->crossing == "1971" || a->as_1971 ? injury::Crossing::Report1971
-                                                     : injury::Crossing::Linear;
-    InjuryReport rep;
-    try {
-      rep = evaluate_injury(r, o);
-    } catch (const InjuryInputError& e) {
-      for (const auto& m : e.messages) std::cerr << a->deck << ": " << m << '\n';
-      fail("bad injury input", kExitBadInput);
-    }
-    PageWriter pw(std::cout, r.model.title, "");
-    write_injury_pages(pw, r, rep);
-    if (!a->json.empty()) {
-      write_file_atomically(a->json, injury_to_json(rep).dump(2) + "\n");
-    }
-    end_if_stopped(r, a->deck);
-  });
-});
+const RegisterCommand reg(
+    "injury", "Injury data of a run (Table 15 pages 2-5, HIC, 3 ms clip), or of a CSV channel",
+    [](CLI::App* sub) {
+      auto a = std::make_shared<InjuryArgs>();
+      sub->add_option("deck", a->deck, "card deck or scenario (its first data deck is run)")
+          ->check(CLI::ExistingFile);
+      sub->add_option("--basis", a->basis, "samples of the report's quantities: steps or print")
+          ->check(CLI::IsMember({"steps", "print"}));
+      sub->add_option("--severity", a->severity,
+                      "severity index of the head resultant or of its A-P component (1971 STASH)")
+          ->check(CLI::IsMember({"resultant", "ap"}));
+      sub->add_option(
+             "--head-pitch", a->head_pitch,
+             "page 4 head pitch acceleration: euler (pitch angle, as the report) or body (j2)")
+          ->check(CLI::IsMember({"euler", "body"}));
+      sub->add_option(
+             "--crossing", a->crossing,
+             "start of a magnitude excursion: linear or 1971 (the report's EXCES arithmetic)")
+          ->check(CLI::IsMember({"linear", "1971"}));
+      sub->add_flag("--as-1971", a->as_1971,
+                    "as the 1971 program: --basis print --crossing 1971 --severity ap");
+      sub->add_option("--json", a->json, "write the machine-readable summary here");
+      sub->add_option("--csv", a->csv, "criteria of one channel of this CSV file instead of a run")
+          ->check(CLI::ExistingFile);
+      sub->add_option("--column", a->column,
+                      "channel column (acceleration; times --scale gives g)");
+      sub->add_option("--time-column", a->time_column, "time column, s (default t)");
+      sub->add_option("--scale", a->scale, "factor to g (1/386.4 for in/s^2)");
+      sub->add_option("--cfc", a->cfc, "SAE J211/1 channel class 60, 180, 600, 1000 (0: none)")
+          ->check(CLI::NonNegativeNumber);
+      sub->add_option("--filtered", a->filtered, "write the filtered channel as CSV here");
+      sub->callback([a] {
+        if (!a->csv.empty()) {
+          if (a->column.empty()) fail("--csv needs --column", kExitBadInput);
+          channel_criteria(*a);
+          return;
+        }
+        if (a->deck.empty()) fail("give a DECK or --csv FILE --column NAME", kExitBadInput);
+        DeckSet set;
+        try {
+          set = read_model_file(a->deck);
+        } catch (const DeckError& e) {
+          for (const auto& d : e.diagnostics()) std::cerr << d.text() << '\n';
+          fail("bad deck; nothing run", kExitBadInput);
+        }
+        if (set.decks.empty()) fail(a->deck + ": no data deck", kExitBadInput);
+        const RunResult r = simulate(set.decks.front());
+        InjuryOptions o;
+        o.basis = a->basis == "print" || a->as_1971 ? InjuryBasis::PrintPoints : InjuryBasis::Steps;
+        o.severity_from_resultant = a->severity == "resultant" && !a->as_1971;
+        o.head_pitch = a->head_pitch == "euler" ? HeadPitch::EulerAngle : HeadPitch::BodyAxis;
+        o.crossing = a->crossing == "1971" || a->as_1971 ? injury::Crossing::Report1971
+                                                         : injury::Crossing::Linear;
+        InjuryReport rep;
+        try {
+          rep = evaluate_injury(r, o);
+        } catch (const InjuryInputError& e) {
+          for (const auto& m : e.messages) std::cerr << a->deck << ": " << m << '\n';
+          fail("bad injury input", kExitBadInput);
+        }
+        PageWriter pw(std::cout, r.model.title, "");
+        write_injury_pages(pw, r, rep);
+        if (!a->json.empty()) {
+          write_file_atomically(a->json, injury_to_json(rep).dump(2) + "\n");
+        }
+        end_if_stopped(r, a->deck);
+      });
+    });
 
 }  // namespace
 }  // namespace hsri3d::cli

@@ -135,55 +135,56 @@ void run(const PictureArgs& a, bool relative_given) {
   }
 }
 
-const RegisterCommand reg("picture", [](CLI::App& app) {
-  auto a = std::make_shared<PictureArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "picture", "Stick-figure pictures and movies of a run's movie file (3DP, report part 5)");
-  sub->add_option("movie", a->movie, "Movie file (report Table 30; R card field 6 = 1 or 3)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  sub->add_flag("--prompt", a->prompt,
-                "Ask the report's questions on stdin ('0 FOR INERTIAL, 1 FOR RELATIVE', ...)");
-  auto* rel = sub->add_flag("--relative,!--inertial", a->relative,
-                            "Camera coordinates relative to the vehicle (default without "
-                            "--peek-file) or inertial");
-  sub->add_option("--poi", a->poi, "Point of interest x,y,z (in; simulator axes)")
-      ->expected(3)
-      ->delimiter(',');
-  sub->add_option("--vantage", a->vantage, "Vantage point x,y,z (in; default: 200 in to the right)")
-      ->expected(3)
-      ->delimiter(',');
-  sub->add_option("--focal", a->focal, "Focal length (in); negative = orthographic (default)");
-  sub->add_option("--bounds", a->bounds,
-                  "Picture boundaries xmin,xmax,ymin,ymax (viewing plane, in)")
-      ->expected(4)
-      ->delimiter(',');
-  sub->add_option("--peek-file", a->peek_file, "PEEK file (Table 31): a moving camera")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--boundary-file", a->boundary_file, "Picture boundary file (Table 32)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--omega", a->omega, "Cross-bar length OMEGA (in, default 3)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--begin", a->begin, "Beginning time (s)");
-  sub->add_option("--increment", a->increment, "Time increment (s; 0 = every block)")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--final", a->final, "Final time (s)");
-  sub->add_option("--svg", a->svg, "Folder for SVG frames");
-  sub->add_option("--png", a->png, "Folder for PNG frames");
-  sub->add_option("--gif", a->gif, "Animated GIF file");
-  sub->add_option("--video", a->video, "MP4 or WebM file (needs ffmpeg)");
-  sub->add_option("--fps", a->fps, "Animation frames per second (default 10)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--size", a->size, "Picture square in pixels (default 720)")
-      ->check(CLI::Range(64, 8192));
-  sub->add_flag("--print", a->print, "Print the thirty points of each frame (IAC = 0 output)");
-  sub->add_flag("--no-label", a->no_label, "No time label on the frames");
-  sub->add_option("--deck", a->deck,
-                  "The run's deck or scenario: draw its contact ellipsoids and surfaces")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--deck-number", a->deck_number, "Which deck of the file (default 1)");
-  sub->callback([a, rel] { run(*a, rel->count() > 0); });
-});
+const RegisterCommand reg(
+    "picture", "Stick-figure pictures and movies of a run's movie file (3DP, report part 5)",
+    [](CLI::App* sub) {
+      auto a = std::make_shared<PictureArgs>();
+      sub->add_option("movie", a->movie, "Movie file (report Table 30; R card field 6 = 1 or 3)")
+          ->required()
+          ->check(CLI::ExistingFile);
+      sub->add_flag("--prompt", a->prompt,
+                    "Ask the report's questions on stdin ('0 FOR INERTIAL, 1 FOR RELATIVE', ...)");
+      auto* rel = sub->add_flag("--relative,!--inertial", a->relative,
+                                "Camera coordinates relative to the vehicle (default without "
+                                "--peek-file) or inertial");
+      sub->add_option("--poi", a->poi, "Point of interest x,y,z (in; simulator axes)")
+          ->expected(3)
+          ->delimiter(',');
+      sub->add_option("--vantage", a->vantage,
+                      "Vantage point x,y,z (in; default: 200 in to the right)")
+          ->expected(3)
+          ->delimiter(',');
+      sub->add_option("--focal", a->focal, "Focal length (in); negative = orthographic (default)");
+      sub->add_option("--bounds", a->bounds,
+                      "Picture boundaries xmin,xmax,ymin,ymax (viewing plane, in)")
+          ->expected(4)
+          ->delimiter(',');
+      sub->add_option("--peek-file", a->peek_file, "PEEK file (Table 31): a moving camera")
+          ->check(CLI::ExistingFile);
+      sub->add_option("--boundary-file", a->boundary_file, "Picture boundary file (Table 32)")
+          ->check(CLI::ExistingFile);
+      sub->add_option("--omega", a->omega, "Cross-bar length OMEGA (in, default 3)")
+          ->check(CLI::PositiveNumber);
+      sub->add_option("--begin", a->begin, "Beginning time (s)");
+      sub->add_option("--increment", a->increment, "Time increment (s; 0 = every block)")
+          ->check(CLI::NonNegativeNumber);
+      sub->add_option("--final", a->final, "Final time (s)");
+      sub->add_option("--svg", a->svg, "Folder for SVG frames");
+      sub->add_option("--png", a->png, "Folder for PNG frames");
+      sub->add_option("--gif", a->gif, "Animated GIF file");
+      sub->add_option("--video", a->video, "MP4 or WebM file (needs ffmpeg)");
+      sub->add_option("--fps", a->fps, "Animation frames per second (default 10)")
+          ->check(CLI::PositiveNumber);
+      sub->add_option("--size", a->size, "Picture square in pixels (default 720)")
+          ->check(CLI::Range(64, 8192));
+      sub->add_flag("--print", a->print, "Print the thirty points of each frame (IAC = 0 output)");
+      sub->add_flag("--no-label", a->no_label, "No time label on the frames");
+      sub->add_option("--deck", a->deck,
+                      "The run's deck or scenario: draw its contact ellipsoids and surfaces")
+          ->check(CLI::ExistingFile);
+      sub->add_option("--deck-number", a->deck_number, "Which deck of the file (default 1)");
+      sub->callback([a, rel] { run(*a, rel->count() > 0); });
+    });
 
 }  // namespace
 }  // namespace hsri3d::cli

@@ -127,37 +127,45 @@ void run_query(const QueryOptions& o) {
   }
 }
 
-const hsri3d::cli::RegisterCommand query_command("query", [](CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "query",
-      "TALK3 (report 4.5): ask a finished run's results (CSV/JSON or summary file) for variables "
-      "over time, contacts, the first time a variable passes a value, or the run's contacts and "
-      "ellipsoids; with no request, the report's conversation on stdin (exit code 2 on bad input)");
-  auto o = std::make_shared<QueryOptions>();
-  cmd->add_option("RESULTS", o->results,
-                  "results of `hsri3d run`: run.csv or run.json (the pair), or a summary file")
-      ->required();
-  cmd->add_option("--general", o->general,
-                  "general request: 1-5 variables (Table 21 numbers, contact codes 1CCEEQ or "
-                  "column names), e.g. 3,11");
-  cmd->add_option("--contact", o->contact, "contact request: contact number (0 = every contact)");
-  cmd->add_option("--ellipsoid", o->ellipsoid,
-                  "contact request: ellipsoid number (0 = every ellipsoid)");
-  cmd->add_option("--max-lines", o->max_lines,
-                  "contact request: at most this many non-zero lines per interaction (0 = all)");
-  cmd->add_option("--complex", o->complex,
-                  "complex request: decision variable, a number or a contact code such as 105043");
-  cmd->add_option("--gt", o->gt, "complex request: the first time the decision variable > VALUE");
-  cmd->add_option("--lt", o->lt, "complex request: the first time the decision variable < VALUE");
-  cmd->add_option("--show", o->show, "complex request: up to 4 variables to print at that time");
-  cmd->add_option("--from", o->from, "start of the time interval, s (default: the run's start)");
-  cmd->add_option("--to", o->to, "end of the time interval, s (default: the run's end)");
-  cmd->add_flag("--list", o->list, "list request: the contact surfaces and ellipsoids of the run");
-  cmd->add_flag("--variables", o->variables, "every variable of the results, with its unit");
-  cmd->add_option("--instructions", o->instructions,
-                  "answers to TALK3's questions from FILE, without prompts (the report's "
-                  "non-conversational mode, unit 4)");
-  cmd->callback([o] { run_query(*o); });
-});
+const hsri3d::cli::RegisterCommand query_command(
+    "query",
+    "TALK3 (report 4.5): ask a finished run's results (CSV/JSON or summary file) for variables "
+    "over time, contacts, the first time a variable passes a value, or the run's contacts and "
+    "ellipsoids; with no request, the report's conversation on stdin (exit code 2 on bad input)",
+    [](CLI::App* cmd) {
+      auto o = std::make_shared<QueryOptions>();
+      cmd->add_option("RESULTS", o->results,
+                      "results of `hsri3d run`: run.csv or run.json (the pair), or a summary file")
+          ->required();
+      cmd->add_option("--general", o->general,
+                      "general request: 1-5 variables (Table 21 numbers, contact codes 1CCEEQ or "
+                      "column names), e.g. 3,11");
+      cmd->add_option("--contact", o->contact,
+                      "contact request: contact number (0 = every contact)");
+      cmd->add_option("--ellipsoid", o->ellipsoid,
+                      "contact request: ellipsoid number (0 = every ellipsoid)");
+      cmd->add_option(
+          "--max-lines", o->max_lines,
+          "contact request: at most this many non-zero lines per interaction (0 = all)");
+      cmd->add_option(
+          "--complex", o->complex,
+          "complex request: decision variable, a number or a contact code such as 105043");
+      cmd->add_option("--gt", o->gt,
+                      "complex request: the first time the decision variable > VALUE");
+      cmd->add_option("--lt", o->lt,
+                      "complex request: the first time the decision variable < VALUE");
+      cmd->add_option("--show", o->show,
+                      "complex request: up to 4 variables to print at that time");
+      cmd->add_option("--from", o->from,
+                      "start of the time interval, s (default: the run's start)");
+      cmd->add_option("--to", o->to, "end of the time interval, s (default: the run's end)");
+      cmd->add_flag("--list", o->list,
+                    "list request: the contact surfaces and ellipsoids of the run");
+      cmd->add_flag("--variables", o->variables, "every variable of the results, with its unit");
+      cmd->add_option("--instructions", o->instructions,
+                      "answers to TALK3's questions from FILE, without prompts (the report's "
+                      "non-conversational mode, unit 4)");
+      cmd->callback([o] { run_query(*o); });
+    });
 
 }  // namespace

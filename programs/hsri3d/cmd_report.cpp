@@ -88,27 +88,27 @@ void run(const ReportArgs& a) {
   end_if_stopped(result, a.deck);
 }
 
-const RegisterCommand reg("report", [](CLI::App& app) {
-  auto args = std::make_shared<ReportArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "report", "Run a deck and write a self-contained HTML report (charts, injury, 3D motion)");
-  sub->add_option("deck", args->deck, "80-column card deck or scenario (YAML)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  sub->add_option("-o,--output", args->output, "HTML file (default: DECK-stem.html)");
-  sub->add_option("--deck-number", args->deck_number, "Which deck of the file (default 1)");
-  sub->add_option("--reference", args->reference_dir,
-                  "Folder of printed values to overlay (e.g. data/reference/a045)");
-  sub->add_option("--bundle", args->bundle,
-                  "Front-end bundle (default: web/dist/report.bundle.js)");
-  sub->add_option("--plots", args->plots_dir, "Also write every chart as SVG and PNG here");
-  sub->add_option("--test", args->test,
-                  "Test data (ISO-MME data set or CSV) to overlay, rated by ISO/TS 18571");
-  sub->add_option("--map", args->map, "Mapping file of --test: \"OURS = TEST\" per line");
-  sub->add_option("--omega", args->omega, "Stick-figure cross-bar length OMEGA (in, default 3)")
-      ->check(CLI::PositiveNumber);
-  sub->callback([args] { run(*args); });
-});
+const RegisterCommand reg(
+    "report", "Run a deck and write a self-contained HTML report (charts, injury, 3D motion)",
+    [](CLI::App* sub) {
+      auto args = std::make_shared<ReportArgs>();
+      sub->add_option("deck", args->deck, "80-column card deck or scenario (YAML)")
+          ->required()
+          ->check(CLI::ExistingFile);
+      sub->add_option("-o,--output", args->output, "HTML file (default: DECK-stem.html)");
+      sub->add_option("--deck-number", args->deck_number, "Which deck of the file (default 1)");
+      sub->add_option("--reference", args->reference_dir,
+                      "Folder of printed values to overlay (e.g. data/reference/a045)");
+      sub->add_option("--bundle", args->bundle,
+                      "Front-end bundle (default: web/dist/report.bundle.js)");
+      sub->add_option("--plots", args->plots_dir, "Also write every chart as SVG and PNG here");
+      sub->add_option("--test", args->test,
+                      "Test data (ISO-MME data set or CSV) to overlay, rated by ISO/TS 18571");
+      sub->add_option("--map", args->map, "Mapping file of --test: \"OURS = TEST\" per line");
+      sub->add_option("--omega", args->omega, "Stick-figure cross-bar length OMEGA (in, default 3)")
+          ->check(CLI::PositiveNumber);
+      sub->callback([args] { run(*args); });
+    });
 
 }  // namespace
 }  // namespace hsri3d::cli

@@ -124,28 +124,28 @@ int run(const RunArgs& a) {
   return exit_code;
 }
 
-const RegisterCommand reg("run", [](CLI::App& app) {
-  auto args = std::make_shared<RunArgs>();
-  CLI::App* sub = app.add_subcommand("run", "Run the simulator on a card deck (report parts 2, 4)");
-  sub->add_option("deck", args->deck,
-                  "80-column card deck (several decks, each ended by Z) or scenario (YAML)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  sub->add_option("-o,--output", args->output, "Folder for the outputs (default: .)");
-  sub->add_option("--unit", args->units,
-                  "Logical unit N=FILE (Q card input units 0-9; 1 movie, 2 summary, 6 debug)");
-  sub->add_option("--date", args->date, "Date in the page headings (default: today)");
-  sub->add_flag("--literal-negative-force", args->literal_negative_force,
-                "Add the deflection at zero force to the permanent set (report 2.4 literally)");
-  sub->add_flag("-q,--quiet", args->quiet, "No summary line per deck");
-  sub->add_option("--recording", args->recording,
-                  "Override R card field 6: 0 none, 1 movie file, 2 summary file, 3 both")
-      ->check(CLI::Range(0, 3));
-  sub->callback([args] {
-    const int code = run(*args);
-    if (code != 0) throw CLI::RuntimeError("", code);
-  });
-});
+const RegisterCommand reg(
+    "run", "Run the simulator on a card deck (report parts 2, 4)", [](CLI::App* sub) {
+      auto args = std::make_shared<RunArgs>();
+      sub->add_option("deck", args->deck,
+                      "80-column card deck (several decks, each ended by Z) or scenario (YAML)")
+          ->required()
+          ->check(CLI::ExistingFile);
+      sub->add_option("-o,--output", args->output, "Folder for the outputs (default: .)");
+      sub->add_option("--unit", args->units,
+                      "Logical unit N=FILE (Q card input units 0-9; 1 movie, 2 summary, 6 debug)");
+      sub->add_option("--date", args->date, "Date in the page headings (default: today)");
+      sub->add_flag("--literal-negative-force", args->literal_negative_force,
+                    "Add the deflection at zero force to the permanent set (report 2.4 literally)");
+      sub->add_flag("-q,--quiet", args->quiet, "No summary line per deck");
+      sub->add_option("--recording", args->recording,
+                      "Override R card field 6: 0 none, 1 movie file, 2 summary file, 3 both")
+          ->check(CLI::Range(0, 3));
+      sub->callback([args] {
+        const int code = run(*args);
+        if (code != 0) throw CLI::RuntimeError("", code);
+      });
+    });
 
 }  // namespace
 }  // namespace hsri3d::cli

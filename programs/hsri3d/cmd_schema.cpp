@@ -9,18 +9,18 @@
 namespace hsri3d::cli {
 namespace {
 
-const RegisterCommand schema_command("schema", [](CLI::App& app) {
-  auto markdown = std::make_shared<bool>(false);
-  auto* sub = app.add_subcommand(
-      "schema", "Print the JSON Schema of scenarios (or, --markdown, the table of their keys)");
-  sub->add_flag("--markdown", *markdown, "the key-by-key table of docs/scenario.md");
-  sub->callback([markdown] {
-    if (*markdown)
-      std::cout << scenario_keys_markdown();
-    else
-      std::cout << scenario_schema().dump(2) << '\n';
-  });
-});
+const RegisterCommand schema_command(
+    "schema", "Print the JSON Schema of scenarios (or, --markdown, the table of their keys)",
+    [](CLI::App* sub) {
+      auto markdown = std::make_shared<bool>(false);
+      sub->add_flag("--markdown", *markdown, "the key-by-key table of docs/scenario.md");
+      sub->callback([markdown] {
+        if (*markdown)
+          std::cout << scenario_keys_markdown();
+        else
+          std::cout << scenario_schema().dump(2) << '\n';
+      });
+    });
 
 }  // namespace
 }  // namespace hsri3d::cli

@@ -191,61 +191,64 @@ void study_report(const std::string& path, const std::string& html,
   }
 }
 
-const cli::RegisterCommand study_command("study", [](CLI::App& app) {
-  auto* study = app.add_subcommand(
-      "study",
-      "Studies: many runs of a base scenario or deck over a design of experiments, into a "
-      "results database (docs/studies.md)");
-  study->require_subcommand(1);
+const cli::RegisterCommand study_command(
+    "study",
+    "Studies: many runs of a base scenario or deck over a design of experiments, into a "
+    "results database (docs/studies.md)",
+    [](CLI::App* study) {
+      study->require_subcommand(1);
 
-  auto* run = study->add_subcommand(
-      "run", "Run a study (all cores; resumable: the same command goes on where it stopped)");
-  auto file = std::make_shared<std::string>();
-  auto db = std::make_shared<std::string>();
-  auto jobs = std::make_shared<int>(0);
-  auto shard = std::make_shared<std::string>();
-  run->add_option("STUDY", *file, "study file (YAML)")->required()->check(CLI::ExistingFile);
-  run->add_option("--db", *db, "results database (default: STUDY with .sqlite)");
-  run->add_option("--jobs,-j", *jobs, "threads (default 0: one per core)");
-  run->add_option("--shard", *shard, "run slice K of N into its own database (job arrays): K/N");
-  run->callback([=] { study_run(*file, *db, *jobs, *shard); });
+      auto* run = study->add_subcommand(
+          "run", "Run a study (all cores; resumable: the same command goes on where it stopped)");
+      auto file = std::make_shared<std::string>();
+      auto db = std::make_shared<std::string>();
+      auto jobs = std::make_shared<int>(0);
+      auto shard = std::make_shared<std::string>();
+      run->add_option("STUDY", *file, "study file (YAML)")->required()->check(CLI::ExistingFile);
+      run->add_option("--db", *db, "results database (default: STUDY with .sqlite)");
+      run->add_option("--jobs,-j", *jobs, "threads (default 0: one per core)");
+      run->add_option("--shard", *shard,
+                      "run slice K of N into its own database (job arrays): K/N");
+      run->callback([=] { study_run(*file, *db, *jobs, *shard); });
 
-  auto* merge = study->add_subcommand("merge", "Join the databases of a study's shards into one");
-  auto out = std::make_shared<std::string>();
-  auto inputs = std::make_shared<std::vector<std::string>>();
-  merge->add_option("OUT", *out, "the merged database (new)")->required();
-  merge->add_option("IN", *inputs, "shard databases")->required()->check(CLI::ExistingFile);
-  merge->callback([=] { study_merge(*out, *inputs); });
+      auto* merge =
+          study->add_subcommand("merge", "Join the databases of a study's shards into one");
+      auto out = std::make_shared<std::string>();
+      auto inputs = std::make_shared<std::vector<std::string>>();
+      merge->add_option("OUT", *out, "the merged database (new)")->required();
+      merge->add_option("IN", *inputs, "shard databases")->required()->check(CLI::ExistingFile);
+      merge->callback([=] { study_merge(*out, *inputs); });
 
-  auto* exp = study->add_subcommand("export", "Write the table of runs as CSV");
-  auto edb = std::make_shared<std::string>();
-  auto csv = std::make_shared<std::string>();
-  exp->add_option("DB", *edb, "results database")->required()->check(CLI::ExistingFile);
-  exp->add_option("-o,--output", *csv, "CSV file")->required();
-  exp->callback([=] {
-    const Database d = open_db(*edb);
-    try {
-      export_csv(d, *csv);
-    } catch (const StudyError& e) {
-      cli::fail(e.what(), cli::kExitFailure);
-    }
-  });
+      auto* exp = study->add_subcommand("export", "Write the table of runs as CSV");
+      auto edb = std::make_shared<std::string>();
+      auto csv = std::make_shared<std::string>();
+      exp->add_option("DB", *edb, "results database")->required()->check(CLI::ExistingFile);
+      exp->add_option("-o,--output", *csv, "CSV file")->required();
+      exp->callback([=] {
+        const Database d = open_db(*edb);
+        try {
+          export_csv(d, *csv);
+        } catch (const StudyError& e) {
+          cli::fail(e.what(), cli::kExitFailure);
+        }
+      });
 
-  auto* status = study->add_subcommand("status", "Say what a results database holds");
-  auto sdb = std::make_shared<std::string>();
-  status->add_option("DB", *sdb, "results database")->required()->check(CLI::ExistingFile);
-  status->callback([=] { study_status(*sdb); });
+      auto* status = study->add_subcommand("status", "Say what a results database holds");
+      auto sdb = std::make_shared<std::string>();
+      status->add_option("DB", *sdb, "results database")->required()->check(CLI::ExistingFile);
+      status->callback([=] { study_status(*sdb); });
 
-  auto* rep = study->add_subcommand("report", "Write the study's HTML report");
-  auto rdb = std::make_shared<std::string>();
-  auto html = std::make_shared<std::string>();
-  auto run_reports = std::make_shared<std::vector<long long>>();
-  rep->add_option("DB", *rdb, "results database")->required()->check(CLI::ExistingFile);
-  rep->add_option("-o,--output", *html, "HTML file")->required();
-  rep->add_option("--run-reports", *run_reports,
-                  "runs whose own reports are written beside it (FILE stem.runs/run-N.html) and "
-                  "linked; default: the lowest and highest run of each response");
-  rep->callback([=] { study_report(*rdb, *html, *run_reports); });
-});
+      auto* rep = study->add_subcommand("report", "Write the study's HTML report");
+      auto rdb = std::make_shared<std::string>();
+      auto html = std::make_shared<std::string>();
+      auto run_reports = std::make_shared<std::vector<long long>>();
+      rep->add_option("DB", *rdb, "results database")->required()->check(CLI::ExistingFile);
+      rep->add_option("-o,--output", *html, "HTML file")->required();
+      rep->add_option(
+          "--run-reports", *run_reports,
+          "runs whose own reports are written beside it (FILE stem.runs/run-N.html) and "
+          "linked; default: the lowest and highest run of each response");
+      rep->callback([=] { study_report(*rdb, *html, *run_reports); });
+    });
 
 }  // namespace

@@ -12,11 +12,15 @@
 
 namespace hsri3d::cli {
 
-using CommandSetup = std::function<void(CLI::App& app)>;
+// Adds a subcommand's options, arguments and callback to it. main makes the subcommand itself,
+// with the command's name and description (a pointer: CLI11 passes subcommands so).
+using CommandSetup = std::function<void(CLI::App* sub)>;
 
-// A subcommand: its name and what adds it, with its options, to the program's App.
+// A subcommand: its name (what the user types first), its one-line description (the help's
+// list), and what fills it in.
 struct Command {
   std::string name;
+  std::string description;
   CommandSetup setup;
 };
 
@@ -25,11 +29,11 @@ inline std::vector<Command>& commands() {
   return list;
 }
 
-// `name` is the name the setup gives its subcommand (main adds only that subcommand when the
-// program is called with it; tests/cli/exit_codes_test.cpp calls every one).
+// Adds `name` to the program's subcommands. main adds only that subcommand when the program is
+// called with it (tests/cli/exit_codes_test.cpp calls every one).
 struct RegisterCommand {
-  RegisterCommand(std::string name, CommandSetup setup) {
-    commands().push_back({std::move(name), std::move(setup)});
+  RegisterCommand(std::string name, std::string description, CommandSetup setup) {
+    commands().push_back({std::move(name), std::move(description), std::move(setup)});
   }
 };
 

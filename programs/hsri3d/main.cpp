@@ -19,10 +19,13 @@ int main(int argc, char** argv) {
   if (argc > 1)
     for (const auto& c : hsri3d::cli::commands())
       if (c.name == argv[1]) named = &c;
+  auto add = [&app](const hsri3d::cli::Command& c) {
+    c.setup(app.add_subcommand(c.name, c.description));
+  };
   if (named)
-    named->setup(app);
+    add(*named);
   else
-    for (const auto& c : hsri3d::cli::commands()) c.setup(app);
+    for (const auto& c : hsri3d::cli::commands()) add(c);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
