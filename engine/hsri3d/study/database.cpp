@@ -62,6 +62,11 @@ class Statement {
   }
   void run() {
     step();
+    reset();
+  }
+  // Ready to run again, its values unbound (a statement kept for the next batch, after a step
+  // that threw too).
+  void reset() {
     sqlite3_reset(s_);
     sqlite3_clear_bindings(s_);
   }
@@ -127,19 +132,38 @@ const char* status_name(RunRecord::Status s) {
   return "";
 }
 
-Database::Database(Database&& o) noexcept : path_(std::move(o.path_)), db_(o.db_) {
+// The INSERTs of record(), prepared once for the connection.
+struct Database::RecordStatements {
+  explicit RecordStatements(sqlite3* db)
+      : run(db, "INSERT INTO runs VALUES (?, ?, ?, ?, ?)"),
+        result(db, "INSERT INTO results VALUES (?, ?, ?)"),
+        history(db, "INSERT INTO time_histories VALUES (?, ?, ?, ?, ?, ?)") {}
+  Statement run, result, history;
+  std::vector<std::string> response_names;  // in the study's order
+};
+
+Database::Database(std::string path, sqlite3* db) : path_(std::move(path)), db_(db) {}
+Database::Database(Database&& o) noexcept
+    : path_(std::move(o.path_)), db_(o.db_), record_(std::move(o.record_)) {
   o.db_ = nullptr;
 }
 Database& Database::operator=(Database&& o) noexcept {
   if (this != &o) {
-    sqlite3_close(db_);
+    close();
     path_ = std::move(o.path_);
     db_ = o.db_;
+    record_ = std::move(o.record_);
     o.db_ = nullptr;
   }
   return *this;
 }
-Database::~Database() { sqlite3_close(db_); }
+Database::~Database() { close(); }
+
+void Database::close() {
+  record_.reset();  // a statement not finalized would keep the connection open
+  sqlite3_close(db_);
+  db_ = nullptr;
+}
 
 void Database::exec(const std::string& sql) const {
   char* err = nullptr;
@@ -357,12 +381,17 @@ std::int64_t Database::planned_count() const {
 
 void Database::record(const std::vector<RunRecord>& batch) {
   if (batch.empty()) return;
-  const StudyInfo inf = info();
+  if (!record_) {
+    auto made = std::make_unique<RecordStatements>(db_);
+    for (const auto& r : info().responses) made->response_names.push_back(r.name);
+    record_ = std::move(made);
+  }
+  Statement& r = record_->run;
+  Statement& v = record_->result;
+  Statement& h = record_->history;
+  const std::vector<std::string>& names = record_->response_names;
   exec("BEGIN IMMEDIATE");
   try {
-    Statement r(db_, "INSERT INTO runs VALUES (?, ?, ?, ?, ?)");
-    Statement v(db_, "INSERT INTO results VALUES (?, ?, ?)");
-    Statement h(db_, "INSERT INTO time_histories VALUES (?, ?, ?, ?, ?, ?)");
     for (const RunRecord& rec : batch) {
       r.bind(1, rec.run)
           .bind(2, std::string(status_name(rec.status)))
@@ -370,8 +399,8 @@ void Database::record(const std::vector<RunRecord>& batch) {
           .bind(4, rec.wall_time)
           .bind(5, rec.stop_time)
           .run();
-      for (std::size_t i = 0; i < rec.responses.size() && i < inf.responses.size(); ++i)
-        v.bind(1, rec.run).bind(2, inf.responses[i].name).bind(3, rec.responses[i]).run();
+      for (std::size_t i = 0; i < rec.responses.size() && i < names.size(); ++i)
+        v.bind(1, rec.run).bind(2, names[i]).bind(3, rec.responses[i]).run();
       for (const auto& hist : rec.histories) {
         h.bind(1, rec.run).bind(2, static_cast<std::int64_t>(hist.channel));
         const auto ch = channels::find_channel(hist.channel);
@@ -380,6 +409,7 @@ void Database::record(const std::vector<RunRecord>& batch) {
       }
     }
   } catch (...) {
+    for (Statement* st : {&r, &v, &h}) st->reset();
     exec("ROLLBACK");
     throw;
   }

@@ -5,6 +5,7 @@
 // recorded before, and none half.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -99,10 +100,17 @@ class Database {
   void exec(const std::string& sql) const;
 
  private:
-  explicit Database(std::string path, sqlite3* db) : path_(std::move(path)), db_(db) {}
+  // What record() writes with, made at its first call and kept: the response names and the
+  // three INSERT statements. Read and prepared at every batch they were half of the writing
+  // thread's time (0.18 of 0.40 ms a run), which on 2 cores the workers' runs share.
+  struct RecordStatements;
+
+  explicit Database(std::string path, sqlite3* db);
   void create_schema(const StudyInfo& info);  // with synchronous OFF
+  void close();                               // the statements, then the connection
   std::string path_;
   sqlite3* db_ = nullptr;
+  std::unique_ptr<RecordStatements> record_;
 };
 
 // Writes the run table (one row per run: parameters and responses, named as in the study file

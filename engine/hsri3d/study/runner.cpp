@@ -167,11 +167,19 @@ StudySummary run_study(const PreparedStudy& prepared, const std::string& db_path
   });
   std::int64_t recorded = 0;
   std::exception_ptr failure;
+  // The finished runs are committed together, at most one commit per kCommitInterval (and at
+  // once when the workers are done): a commit costs this thread about 0.1 ms whatever its size,
+  // time that on 2 cores the runs share. A run finished but not yet committed when the study is
+  // killed is made again when it is resumed, as one in flight is.
+  constexpr auto kCommitInterval = std::chrono::milliseconds(50);
+  Clock::time_point last_commit = Clock::now() - kCommitInterval;
   for (;;) {
     std::vector<RunRecord> batch;
     {
       std::unique_lock<std::mutex> lock(m);
       ready.wait(lock, [&] { return !finished.empty() || workers_done; });
+      ready.wait_until(lock, last_commit + kCommitInterval, [&] { return workers_done; });
+      last_commit = Clock::now();
       while (!finished.empty()) {
         batch.push_back(std::move(finished.front()));
         finished.pop_front();
