@@ -40,14 +40,15 @@ class StudyError : public std::runtime_error {
   std::string message_;
 };
 
-// A probability distribution of a parameter (Monte Carlo, Latin hypercube, Sobol, Saltelli):
-// values are drawn through its inverse cumulative distribution from a uniform u in (0, 1).
 // The least and the greatest probability a design draws (design.h): Random::uniform's range,
 // inside which the Sobol points and the Latin hypercube's strata are kept. A distribution is read
 // only when its values at both are finite, so that every value a design plans is.
 inline constexpr double kLeastDraw = 0x1.0p-54;
 inline constexpr double kGreatestDraw = 1.0 - 0x1.0p-53;  // the greatest double below 1
 
+// A probability distribution of a parameter (Monte Carlo, Latin hypercube, Sobol, Saltelli):
+// values are drawn through its inverse cumulative distribution from a uniform u in
+// [kLeastDraw, kGreatestDraw].
 struct Distribution {
   enum class Kind { Uniform, Normal, Lognormal, TruncatedNormal };
   Kind kind = Kind::Uniform;
