@@ -34,16 +34,20 @@ BodyKinematics::BodyKinematics(const BodyGeometry& g, const Vec12& z, const Vec1
   }
   // (2.3.9): the torso c.g. is R1 itself; the head and legs c.g.s are R1 plus one vector fixed
   // in the torso and one fixed in their own segment, each along one segment axis.
-  PointKinematics& torso = cg_[0];
-  torso.position = z_.head<3>();
-  torso.jacobian.setZero();
-  torso.jacobian.block<3, 3>(0, 0).setIdentity();
-  torso.velocity = zd_.head<3>();
-  torso.bias_acceleration.setZero();
-  cg_[1] = torso;
+  // Each starts as the torso's: R1, its velocity, the identity in the translation columns.
+  for (PointKinematics& p : cg_) {
+    p.position = z_.head<3>();
+    p.velocity = zd_.head<3>();
+    p.bias_acceleration.setZero();
+    // Column blocks of 72 bytes, which the compiler stores directly; the whole 288 bytes it
+    // clears with `rep stos`, whose start-up costs more than the stores.
+    p.jacobian.middleCols<3>(0).setIdentity();
+    p.jacobian.middleCols<3>(3).setZero();
+    p.jacobian.middleCols<3>(6).setZero();
+    p.jacobian.middleCols<3>(9).setZero();
+  }
   add_axis_term(cg_[1], Segment::Torso, 2, -g_.rho1);
   add_axis_term(cg_[1], Segment::Head, 2, -g_.rho2);
-  cg_[2] = torso;
   add_axis_term(cg_[2], Segment::Torso, 2, g_.rho3);
   add_axis_term(cg_[2], Segment::Legs, 0, g_.rho4);
   // velocity = J zd over the columns J has: translation, torso angles, own angles

@@ -57,12 +57,14 @@ struct SegmentFrame {
   Vec3 omega_bias = Vec3::Zero();  // inertial components of the above
 };
 
-// A point fixed in a segment: where it is, how it moves, and how it depends on z.
+// A point fixed in a segment: where it is, how it moves, and how it depends on z. No default
+// values: BodyKinematics writes every field once (its three c.g.s zeroed at construction and
+// again when set were a twentieth of `simulate`, by `rep stos`).
 struct PointKinematics {
-  Vec3 position = Vec3::Zero();
-  Vec3 velocity = Vec3::Zero();
-  Vec3 bias_acceleration = Vec3::Zero();  // acceleration at zdd = 0
-  Jac jacobian = Jac::Zero();             // d position / d z
+  Vec3 position;
+  Vec3 velocity;
+  Vec3 bias_acceleration;  // acceleration at zdd = 0
+  Jac jacobian;            // d position / d z
 };
 
 // Positions, velocities and Jacobians of the whole body at (z, zd).
@@ -83,7 +85,7 @@ class BodyKinematics {
   Motion motion(Segment s, const Vec3& r_b) const {
     const int i = static_cast<int>(s);
     const Vec3 r = frames_[i].euler.A.transpose() * r_b;
-    return {cg_[i].position + r, cg_[i].velocity + frames_[i].omega.cross(r)};
+    return {cg_[i].position + r, plus_cross(cg_[i].velocity, frames_[i].omega, r)};
   }
   // Adds J^T F to Q, J the Jacobian of the point r_b of segment s: the generalized force of an
   // inertial force F applied there (2.4.9), without forming J.

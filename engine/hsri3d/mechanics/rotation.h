@@ -16,6 +16,18 @@ namespace hsri3d {
 using Mat3 = Eigen::Matrix3d;
 using Vec3 = Eigen::Vector3d;
 
+// a + w x r, each component written out. The same numbers as `a + w.cross(r)` (the cross
+// product's terms in Eigen's order), without its temporary: Eigen's cross() stores its three
+// components one by one and the sum reads two of them back as one 16-byte packet, which the
+// processor cannot forward from the two 8-byte stores. That store-forwarding stall (a dozen
+// cycles or more each time) was a tenth of `simulate` (docs/performance.md, tenth round).
+inline Vec3 plus_cross(const Vec3& a, const Vec3& w, const Vec3& r) {
+  const double c0 = w.y() * r.z() - w.z() * r.y();
+  const double c1 = w.z() * r.x() - w.x() * r.z();
+  const double c2 = w.x() * r.y() - w.y() * r.x();
+  return Vec3(a.x() + c0, a.y() + c1, a.z() + c2);
+}
+
 struct EulerFrame {
   Mat3 A;      // (2.3.3)
   Mat3 dA[3];  // dA/dpsi, dA/dtheta, dA/dphi

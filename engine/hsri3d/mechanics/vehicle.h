@@ -25,7 +25,7 @@ struct VehicleState {
   // Inertial position of a vehicle-fixed point with vehicle components p_v.
   Vec3 point(const Vec3& p_v) const { return position + frame.A.transpose() * p_v; }
   // Inertial velocity of the vehicle-fixed point at inertial position x.
-  Vec3 point_velocity(const Vec3& x) const { return velocity + omega.cross(x - position); }
+  Vec3 point_velocity(const Vec3& x) const { return plus_cross(velocity, omega, x - position); }
   // Vehicle components of an inertial point.
   Vec3 to_vehicle(const Vec3& x) const { return frame.A * (x - position); }
 };
