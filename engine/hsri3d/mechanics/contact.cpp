@@ -68,6 +68,7 @@ SurfacePlacement place_surface(const ContactSurface& c, const VehicleState& v, d
   s.inverse_det = s.det != 0.0 ? 1.0 / s.det : 0.0;  // a degenerate surface: X = Y = 0
   s.side1 = std::sqrt(s.g11);
   s.side2 = std::sqrt(s.g22);
+  s.edge_slope = 0.5 / c.edge_constant;
   s.corners_move = false;
   for (const Vec3& r : s.corner_rates_v) s.corners_move = s.corners_move || !r.isZero(0.0);
   return s;
@@ -294,7 +295,7 @@ void add_pair_force(const Model& m, const ForceContext& ctx, PairWrites w,
   const auto [X, Y] = surface_coordinates(s, p.position);
   // Even where the edge effectiveness is 0 the force is found: 0 times a force that is
   // not finite must stop the run (STATE NOT FINITE) in a trial as in an established point.
-  const double effectiveness = edge_effectiveness(X, Y, c.edge_constant);
+  const double effectiveness = edge_effectiveness(X, Y, c.edge_constant, s.edge_slope);
 
   // Deflection rate (2.5.23): the body point's velocity against the surface's at that point.
   Vec3 rel_v;

@@ -50,6 +50,7 @@ struct SurfacePlacement {
   double g11 = 0.0, g12 = 0.0, g22 = 0.0, det = 0.0;
   double inverse_det = 0.0;         // 1 / det, or 0 for a degenerate surface (X = Y = 0)
   double side1 = 0.0, side2 = 0.0;  // in
+  double edge_slope = 0.0;          // 0.5 / lambda, the slope of the edge ramps
   bool corners_move = false;
 };
 
@@ -62,16 +63,21 @@ void corner_motion(const ContactSurface& c, double t, std::array<Vec3, 3>& corne
 SurfacePlacement place_surface(const ContactSurface& c, const VehicleState& v, double t);
 
 // Edge-effectiveness factor (2.5.1)-(2.5.2) at surface coordinates (X, Y) (unit square): linear
-// ramps of half-width lambda around each edge. Inline: every pair touching its plane needs it.
-inline double edge_ramp(double u, double lambda) {
+// ramps of half-width lambda around each edge, of slope 0.5 / lambda (`slope`, found once per
+// surface: the two divisions a pair made in the ramps, on the path to its force, were 6 % of
+// `simulate`). Inline: every pair touching its plane needs it.
+inline double edge_ramp(double u, double lambda, double slope) {
   if (u <= -lambda) return 0.0;
-  if (u < lambda) return 0.5 + 0.5 * u / lambda;
+  if (u < lambda) return 0.5 + u * slope;
   if (u <= 1.0 - lambda) return 1.0;
-  if (u < 1.0 + lambda) return 0.5 + 0.5 * (1.0 - u) / lambda;
+  if (u < 1.0 + lambda) return 0.5 + (1.0 - u) * slope;
   return 0.0;
 }
+inline double edge_effectiveness(double X, double Y, double lambda, double slope) {
+  return edge_ramp(X, lambda, slope) * edge_ramp(Y, lambda, slope);
+}
 inline double edge_effectiveness(double X, double Y, double lambda) {
-  return edge_ramp(X, lambda) * edge_ramp(Y, lambda);
+  return edge_effectiveness(X, Y, lambda, 0.5 / lambda);
 }
 
 struct InteractionMemory {
