@@ -135,10 +135,14 @@ void mass_matrix_and_velocity_terms(const BodyKinematics& k, Mat12& M, Vec12& QT
   // part (the torso's has no angle column).
   auto add_rotational = [&](int s) {
     const SegmentFrame& f = k.frame(static_cast<Segment>(s));
-    const Mat3 I = g.inertia[s].asDiagonal();
+    // The principal moments as a diagonal: the products with a full 3 x 3 I added terms that are
+    // exact zeros (the same sums, a third of the multiplications).
+    const Vec3& I = g.inertia[s];
     const int a = angle_index(static_cast<Segment>(s));
-    M.block<3, 3>(a, a).noalias() += f.euler.E.transpose() * I * f.euler.E;
-    const Vec3 euler_eq = I * f.alpha_bias + f.alpha.cross(I * f.alpha);
+    const Mat3 EtI = f.euler.E.transpose() * I.asDiagonal();
+    M.block<3, 3>(a, a).noalias() += EtI * f.euler.E;
+    const Vec3 euler_eq =
+        plus_cross(I.cwiseProduct(f.alpha_bias), f.alpha, I.cwiseProduct(f.alpha));
     QT.segment<3>(a).noalias() -= f.euler.E.transpose() * euler_eq;
   };
   // Translational part of T (2.3.7): m J^T J and -m J^T b over the columns J has. Every c.g.'s
