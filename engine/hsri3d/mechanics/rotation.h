@@ -20,7 +20,8 @@ using Vec3 = Eigen::Vector3d;
 // product's terms in Eigen's order), without its temporary: Eigen's cross() stores its three
 // components one by one and the sum reads two of them back as one 16-byte packet, which the
 // processor cannot forward from the two 8-byte stores. That store-forwarding stall (a dozen
-// cycles or more each time) was a tenth of `simulate` (docs/performance.md, tenth round).
+// cycles or more each time) held a ninth of the contacts' samples and a fifth of the belts',
+// 5 % of `simulate`'s (docs/performance.md, tenth round).
 inline Vec3 plus_cross(const Vec3& a, const Vec3& w, const Vec3& r) {
   const double c0 = w.y() * r.z() - w.z() * r.y();
   const double c1 = w.z() * r.x() - w.x() * r.z();
