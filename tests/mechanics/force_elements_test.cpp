@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "hsri3d/mechanics/body.h"
 #include "hsri3d/mechanics/load_deflection.h"
@@ -257,6 +258,7 @@ TEST(Contact, SurfacesMovedWithTheVehicleAreThosePlacedAnew) {
     const SurfacePlacement &a = moved[k], &b = anew[k];
     for (int i = 0; i < 3; ++i) {
       EXPECT_EQ(a.corners[i], b.corners[i]) << k;
+      EXPECT_EQ(a.corner_offsets[i], b.corner_offsets[i]) << k;
       EXPECT_EQ(a.corner_rates_v[i], b.corner_rates_v[i]) << k;
     }
     EXPECT_EQ(a.normal, b.normal);
@@ -405,6 +407,55 @@ TEST(Vehicle, AngularTablesGiveEulerAngleAccelerations) {
   EXPECT_NEAR(s.sigma[3], 50 * 0.25 * kDegree, 1e-12);
   EXPECT_NEAR(s.omega.z(), 50 * kDegree, 1e-12);
   EXPECT_NEAR(s.omega_dot.z(), 100 * kDegree, 1e-12);
+}
+
+// Every member of two vehicle states, bit for bit (a VehicleState is doubles alone, without
+// padding: one memcmp sees them all, the signs of zeros included).
+void expect_same_bits(const VehicleState& a, const VehicleState& b) {
+  static_assert(sizeof(VehicleState) % sizeof(double) == 0);
+  EXPECT_EQ(0, std::memcmp(&a, &b, sizeof(VehicleState)))
+      << "sigma[4] " << a.sigma[4] << " " << b.sigma[4] << ", A(0,0) " << a.frame.A(0, 0) << " "
+      << b.frame.A(0, 0);
+}
+
+// VehicleMotion::update keeps an earlier state's rotation when the nine angular values are the
+// same: for a vehicle that translates only (tilted at a fixed angle, with the sample pulse), the
+// state updated from one time to the next is bit for bit the state found anew.
+TEST(Vehicle, UpdateKeepsTheRotationOfAVehicleThatDoesNotRotate) {
+  Model m;
+  m.initial.vehicle_velocity = Vec3(536.1, 0, 0);
+  m.initial.vehicle_angles = Vec3(0.1, -0.2, 0.3);
+  m.acceleration_tables[0].points = {{0, 0}, {.0025, -30.021}, {.1, 0}};
+  m.acceleration_tables[4].points = {{0, 0}, {1, 0}};
+  m.profile_modifiers[4] = -1.0;  // a zero table times a negative modifier: -0, every time
+  const VehicleMotion vm(m);
+  VehicleState s = vm.at(0.0);
+  for (double t : {0.001, 0.0025, 0.05, 0.3}) {
+    EXPECT_FALSE(vm.update(t, s, true)) << t;
+    expect_same_bits(s, vm.at(t));
+  }
+  // Not an earlier state: the rotation is found, whatever `s` held.
+  VehicleState fresh;
+  EXPECT_TRUE(vm.update(0.05, fresh, false));
+  expect_same_bits(fresh, vm.at(0.05));
+}
+
+// A vehicle that rotates has its rotation found again at every new time, and an angle that
+// changes only from +0 to -0 (a different input of the sines) counts as a change.
+TEST(Vehicle, UpdateFindsTheRotationOfAVehicleThatRotates) {
+  Model m;
+  m.acceleration_tables[3].points = {{0, 100}, {1, 100}};
+  const VehicleMotion vm(m);
+  VehicleState s = vm.at(0.1);
+  for (double t : {0.2, 0.25, 0.7}) {
+    EXPECT_TRUE(vm.update(t, s, true)) << t;
+    expect_same_bits(s, vm.at(t));
+  }
+  VehicleState zero = VehicleMotion(Model{}).at(0.0);
+  ASSERT_FALSE(std::signbit(zero.sigma[4]));
+  zero.sigma[4] = -0.0;
+  EXPECT_TRUE(VehicleMotion(Model{}).update(0.0, zero, true));
+  EXPECT_FALSE(std::signbit(zero.sigma[4]));
 }
 
 }  // namespace

@@ -46,6 +46,7 @@ void fill_with_marks(ForceMemory& next, Evaluation& ev) {
   ev.contacts.interactions[0].force = -123.0;
   ev.contacts.negative_set_warnings.assign(1, {-1, -1});
   ev.belt_warnings.assign(1, -1);
+  ev.vehicle.sigma[0] = -123.0;
   for (int s = 0; s < kSegments; ++s) {
     ev.cg_acceleration[s].setConstant(-123.0);
     ev.angular_acceleration_b[s].setConstant(-123.0);
@@ -94,6 +95,9 @@ TEST(TrialEvaluation, SameAccelerationsAsEstablishingWithoutItsMemoryOrRecords) 
   EXPECT_EQ(trial.contacts.interactions[0].force, -123.0);
   EXPECT_EQ(trial.contacts.negative_set_warnings.size(), 1u);
   EXPECT_EQ(trial.belt_warnings.size(), 1u);
+  EXPECT_EQ(trial.vehicle.sigma[0], -123.0);
+  EXPECT_NE(established.vehicle.sigma[0], -123.0);
+  EXPECT_EQ(established.vehicle.sigma[0], VehicleMotion(c.model).at(0.065).sigma[0]);
   for (int s = 0; s < kSegments; ++s) {
     EXPECT_EQ(trial.cg_acceleration[s], Vec3::Constant(-123.0)) << "segment " << s;
     EXPECT_EQ(trial.angular_acceleration_b[s], Vec3::Constant(-123.0)) << "segment " << s;

@@ -45,7 +45,10 @@ SurfacePlacement place_surface(const ContactSurface& c, const VehicleState& v, d
   SurfacePlacement s;
   std::array<Vec3, 3> corners_v;
   corner_motion(c, t, corners_v, s.corner_rates_v);
-  for (int i = 0; i < 3; ++i) s.corners[i] = v.point(corners_v[i]);
+  for (int i = 0; i < 3; ++i) {
+    s.corner_offsets[i] = v.offset(corners_v[i]);
+    s.corners[i] = v.position + s.corner_offsets[i];  // v.point(corners_v[i])
+  }
   // Plane coefficients in the vehicle system (2.5.8): normal (p, q, r) = (P2-P1) x (P3-P1).
   const Vec3 e1v = corners_v[1] - corners_v[0];
   const Vec3 e2v = corners_v[2] - corners_v[0];
@@ -101,10 +104,10 @@ void move_surfaces(const Model& m, const VehicleState& v, double t, SurfacePlace
     }
     // One time point (or none): the same corners in the vehicle at every time, rates zero; the
     // plane's normal, edges and metric follow from them and the vehicle's frame, which is the
-    // same. Only the corners' inertial places move with the vehicle.
-    std::array<Vec3, 3> corners_v, rates_v;
-    corner_motion(c, t, corners_v, rates_v);
-    for (int i = 0; i < 3; ++i) placed[k].corners[i] = v.point(corners_v[i]);
+    // same, and so do the corners' offsets from the vehicle's origin. Only the corners' inertial
+    // places move, with the vehicle's origin.
+    SurfacePlacement& s = placed[k];
+    for (int i = 0; i < 3; ++i) s.corners[i] = v.position + s.corner_offsets[i];
   }
 }
 

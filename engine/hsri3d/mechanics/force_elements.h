@@ -40,7 +40,11 @@ struct ForceContext {
 // A contact surface at time t: corners moving piecewise linearly relative to the vehicle, their
 // rates ramped between levels (Figure 13), carried by the vehicle.
 struct SurfacePlacement {
-  std::array<Vec3, 3> corners;         // inertial: Point 1, 2, 3
+  std::array<Vec3, 3> corners;  // inertial: Point 1, 2, 3
+  // The corners relative to the vehicle's origin (VehicleState::offset, inertial components):
+  // while the vehicle's frame stays the same, a surface whose corners stay put in the vehicle
+  // moves by the vehicle's translation alone (move_surfaces).
+  std::array<Vec3, 3> corner_offsets;
   std::array<Vec3, 3> corner_rates_v;  // corner velocities relative to the vehicle (vehicle comps)
   Vec3 normal = Vec3::Zero();          // unit normal toward the front side, inertial
   Vec3 edge1 = Vec3::Zero(), edge2 = Vec3::Zero();  // Point 2 - Point 1, Point 3 - Point 1
@@ -108,8 +112,9 @@ using SurfacePlacements = std::array<SurfacePlacement, kMaxContacts>;
 void place_surfaces(const Model& m, const VehicleState& v, double t, SurfacePlacements& placed);
 // The same placements when `placed` holds those of a vehicle state whose frame (orientation) is
 // bit for bit that of `v` (a vehicle that does not rotate, as in most sled tests): a surface whose
-// corners do not move in the vehicle keeps its plane and has only its corners placed again; a
-// moving one is placed anew. The numbers of place_surfaces, for a quarter of its work.
+// corners do not move in the vehicle keeps its plane and its corners' offsets from the vehicle's
+// origin, and has only its corners moved to the origin's new place (three additions a corner);
+// a moving one is placed anew. The numbers of place_surfaces.
 void move_surfaces(const Model& m, const VehicleState& v, double t, SurfacePlacements& placed);
 
 struct ContactOutcome {

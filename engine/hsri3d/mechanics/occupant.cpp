@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 
 #include "hsri3d/model/run_error.h"
 
@@ -116,14 +115,11 @@ Vec12 ThreeSegmentOccupant::initial_zd() const {
 
 const VehicleState& ThreeSegmentOccupant::vehicle_at(double t, OccupantWorkspace& ws) const {
   if (!(t == ws.placed_time)) {
-    const VehicleState v = vehicle_.at(t);
-    // Placed before at a vehicle state of the same frame, bit for bit (a vehicle that does not
-    // rotate): only the corners move.
-    const bool same_frame =
-        !std::isnan(ws.placed_time) &&
-        std::memcmp(v.frame.A.data(), ws.placed_vehicle.frame.A.data(), sizeof(double) * 9) == 0;
-    ws.placed_vehicle = v;
-    if (same_frame)
+    // Updated in place: the rotation of the vehicle state placed before is kept when it is the
+    // same (a vehicle that does not rotate), and then only the surfaces' corners move.
+    const bool earlier = !std::isnan(ws.placed_time);
+    const bool rotated = vehicle_.update(t, ws.placed_vehicle, earlier);
+    if (earlier && !rotated)
       move_surfaces(model_, ws.placed_vehicle, t, ws.placed);
     else
       place_surfaces(model_, ws.placed_vehicle, t, ws.placed);
@@ -147,9 +143,9 @@ void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
   ev.z = z;
   ev.zd = zd;
   // Stage 1: vehicle (CARTIN).
-  ev.vehicle = vehicle_at(t, ws);
+  const VehicleState& vehicle = vehicle_at(t, ws);
   if (debug && debug->on(8, 1)) {
-    const auto& v = ev.vehicle;
+    const auto& v = vehicle;
     for (int i = 0; i < 6; ++i)
       debug->line(8, i + 1, {v.sigma[i], v.sigma_dot[i], v.sigma_ddot[i]});
   }
@@ -171,7 +167,7 @@ void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
     // the trigonometric combinations (2.3.12) are the elements of the four rotation matrices
     for (int sgm = 0; sgm < kSegments; ++sgm)
       debug->line(11, sgm + 1, body.frame(static_cast<Segment>(sgm)).euler.A.data(), 9);
-    debug->line(11, 4, ev.vehicle.frame.A.data(), 9);
+    debug->line(11, 4, vehicle.frame.A.data(), 9);
   }
   if (debug && debug->on(12, 3)) {
     // building blocks of Q_T: c.g. velocity-product acceleration, Edot zd, alpha x I alpha
@@ -210,7 +206,7 @@ void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
   const bool everything = debug != nullptr;  // the printout is that of every evaluation
   const ForceContext ctx{t,
                          body,
-                         ev.vehicle,
+                         vehicle,
                          literal_negative_force_rule_,
                          debug,
                          purpose != EvaluationPurpose::Trial || everything,
@@ -233,6 +229,7 @@ void ThreeSegmentOccupant::evaluate(double t, const Vec12& z, const Vec12& zd,
   // What the recording of an established point needs; a trial's accelerations are all the
   // integrator reads of it (three 3 x 12 products saved in most evaluations).
   if (purpose == EvaluationPurpose::Trial && !everything) return;
+  ev.vehicle = vehicle;  // 656 bytes, which a trial need not copy
   for (int sgm = 0; sgm < kSegments; ++sgm) {
     const Segment sg = static_cast<Segment>(sgm);
     const PointKinematics& c = body.cg(sg);

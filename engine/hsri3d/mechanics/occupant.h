@@ -44,7 +44,8 @@ struct Evaluation {
   // Of each segment (torso, head, legs): the c.g. acceleration J zdd + b (inertial, in/s^2), the
   // angular acceleration E angle_accel + Edot rates (segment axes, rad/s^2) and the rotation
   // matrix A (2.3.3): what the recording of a step needs, without the body's kinematics again.
-  // Not written by a trial (EvaluationPurpose::Trial) without a debug printout.
+  // These and `vehicle` are not written by a trial (EvaluationPurpose::Trial) without a debug
+  // printout.
   std::array<Vec3, kSegments> cg_acceleration;
   std::array<Vec3, kSegments> angular_acceleration_b;
   std::array<Mat3, kSegments> orientation;

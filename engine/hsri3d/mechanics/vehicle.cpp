@@ -1,5 +1,7 @@
 #include "hsri3d/mechanics/vehicle.h"
 
+#include <cstring>
+
 namespace hsri3d {
 
 VehicleMotion::VehicleMotion(const Model& m) {
@@ -65,24 +67,40 @@ void VehicleMotion::integrate(int i, double t, double& a, double& v, double& x) 
 
 VehicleState VehicleMotion::at(double t) const {
   VehicleState s;
+  update(t, s, false);
+  return s;
+}
+
+bool VehicleMotion::update(double t, VehicleState& s, bool s_is_earlier) const {
+  std::array<double, 6> sigma, sigma_dot, sigma_ddot;
   for (int i = 0; i < 6; ++i) {
     double a, v, x;
     integrate(i, t, a, v, x);
-    s.sigma_ddot[i] = a;
-    s.sigma_dot[i] = sigma_dot0_[i] + v;
-    s.sigma[i] = sigma0_[i] + sigma_dot0_[i] * t + x;
+    sigma_ddot[i] = a;
+    sigma_dot[i] = sigma_dot0_[i] + v;
+    sigma[i] = sigma0_[i] + sigma_dot0_[i] * t + x;
   }
-  const Vec3 angles(s.sigma[3], s.sigma[4], s.sigma[5]);
-  const Vec3 rates(s.sigma_dot[3], s.sigma_dot[4], s.sigma_dot[5]);
-  const Vec3 acc(s.sigma_ddot[3], s.sigma_ddot[4], s.sigma_ddot[5]);
-  s.frame = euler_frame(angles);
-  s.position = Vec3(s.sigma[0], s.sigma[1], s.sigma[2]);
-  s.velocity = Vec3(s.sigma_dot[0], s.sigma_dot[1], s.sigma_dot[2]);
-  s.acceleration = Vec3(s.sigma_ddot[0], s.sigma_ddot[1], s.sigma_ddot[2]);
+  // Bit for bit, not ==: -0 and +0 are different inputs of the sines (and NaN is no match).
+  constexpr size_t kAngular = 3 * sizeof(double);
+  const bool same_rotation = s_is_earlier && std::memcmp(&sigma[3], &s.sigma[3], kAngular) == 0 &&
+                             std::memcmp(&sigma_dot[3], &s.sigma_dot[3], kAngular) == 0 &&
+                             std::memcmp(&sigma_ddot[3], &s.sigma_ddot[3], kAngular) == 0;
+  s.sigma = sigma;
+  s.sigma_dot = sigma_dot;
+  s.sigma_ddot = sigma_ddot;
+  s.position = Vec3(sigma[0], sigma[1], sigma[2]);
+  s.velocity = Vec3(sigma_dot[0], sigma_dot[1], sigma_dot[2]);
+  s.acceleration = Vec3(sigma_ddot[0], sigma_ddot[1], sigma_ddot[2]);
+  if (same_rotation) return false;
+  const Vec3 rates(sigma_dot[3], sigma_dot[4], sigma_dot[5]);
+  const Vec3 acc(sigma_ddot[3], sigma_ddot[4], sigma_ddot[5]);
+  set_euler_frame(sigma[3], sigma[4], sigma[5], s.frame);
   const Mat3 AT = s.frame.A.transpose();
   s.omega = AT * (s.frame.E * rates);
-  s.omega_dot = AT * (s.frame.E * acc + euler_rate_bias(angles, rates));
-  return s;
+  // The frame's sines and cosines of pitch and roll: the same values euler_rate_bias(angles,
+  // rates) would find again.
+  s.omega_dot = AT * (s.frame.E * acc + euler_rate_bias(s.frame, rates));
+  return true;
 }
 
 }  // namespace hsri3d

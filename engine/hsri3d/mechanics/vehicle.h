@@ -23,7 +23,10 @@ struct VehicleState {
   Vec3 omega = Vec3::Zero();      // inertial angular velocity
   Vec3 omega_dot = Vec3::Zero();  // inertial angular acceleration
   // Inertial position of a vehicle-fixed point with vehicle components p_v.
-  Vec3 point(const Vec3& p_v) const { return position + frame.A.transpose() * p_v; }
+  Vec3 point(const Vec3& p_v) const { return position + offset(p_v); }
+  // Its place relative to the vehicle's origin, inertial components: A^T p_v, the part of
+  // point() that depends on the rotation alone.
+  Vec3 offset(const Vec3& p_v) const { return frame.A.transpose() * p_v; }
   // Inertial velocity of the vehicle-fixed point at inertial position x.
   Vec3 point_velocity(const Vec3& x) const { return plus_cross(velocity, omega, x - position); }
   // Vehicle components of an inertial point.
@@ -34,6 +37,12 @@ class VehicleMotion {
  public:
   explicit VehicleMotion(const Model& m);
   VehicleState at(double t) const;
+  // The state at t written into `s`. With `s_is_earlier` (s holds a state this motion gave
+  // before), its rotation (frame, omega, omega_dot) is kept when the nine angular values (angles,
+  // their rates and accelerations) are bit for bit the ones it was found from: it is a function
+  // of those nine alone. A vehicle that does not rotate (every sled test) has its frame, with
+  // its three sines and cosines, found once. Returns whether the rotation was found again.
+  bool update(double t, VehicleState& s, bool s_is_earlier) const;
 
  private:
   struct Segment {
