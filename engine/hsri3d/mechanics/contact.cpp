@@ -228,43 +228,51 @@ struct PairWrites {
   DebugSink* debug;  // ctx.debug
 };
 
-// One ellipsoid-surface pair (2.5.3)-(2.5.23): adds its force to `forces` (and, for the debug
-// printout of switch 7 level 3, its generalized force to *debug_QS), and writes what `w` says:
-// the memory this pair leaves to the next point (`next`), its share of the ellipsoid's force
-// and its warning, its interaction (`out`). About 110 lines, on purpose: its stages (the bound,
-// the support point, the point's motion and surface coordinates, the law, the records) are
-// read against (2.5.3)-(2.5.23) in this order, each returns early for what a trial or an
-// established point does not need, and the later ones use nearly everything the earlier ones
-// found (delta, its rate, X, Y, the effectiveness, the law's result), which as functions would
-// take a dozen arguments each. The debug printouts, which stand alone, are functions.
-void add_pair_force(const Model& m, const ForceContext& ctx, PairWrites w,
-                    const PlacedEllipsoid& pe, int k, const SurfacePlacement& s,
-                    const InteractionMemory& mem, InteractionMemory& next, SegmentForceSums& forces,
-                    Vec12* debug_QS, ContactOutcome& out) {
+// A pair whose ellipsoid reaches behind its surface's plane, as the first stage finds it: its
+// deepest point and deflection, and whether it came from behind.
+struct PairSupport {
+  int q;             // index in ContactPairs::pairs (and in the memories)
+  int k;             // contact surface number - 1
+  Vec3 r0_b;         // the deepest point, segment components
+  double delta;      // deflection, > 0
+  bool from_behind;  // the penetration-limit test (2.5.3)
+};
+
+// The first stage of a pair, (2.5.3)-(2.5.5): does the ellipsoid reach behind the plane, and if
+// so where its deepest point is. True when the pair goes on to the second stage with `sup`;
+// false when it is done, having written what `w` says (the memory it leaves to the next point).
+//
+// Why two stages: a pair is one chain of dependent steps (the support point's square root and
+// division, then the point's motion, its surface coordinates, the law), longer than the
+// processor can look ahead, so pair after pair ran at the latency of the chain. The first stage
+// runs over all of an ellipsoid's pairs before the second, a short loop in which the square roots
+// and divisions of neighbouring pairs overlap. The same operations in the same order per pair,
+// and the second stage takes the pairs in their order: the same numbers, bit for bit, and the
+// same debug lines in the same order (the second stage prints them all). A third stage (the
+// point's motion, surface coordinates and deflection rate for all pairs before any law) gained
+// nothing measurable.
+bool pair_support(const Model& m, PairWrites w, const PlacedEllipsoid& pe, int q, int k,
+                  const SurfacePlacement& s, const InteractionMemory& mem, InteractionMemory& next,
+                  PairSupport& sup) {
   const bool record = w.memory;
-  DebugSink* dbg = w.debug;
-  const int e = pe.index;
-  const Ellipsoid& el = pe.ellipsoid;
   const ContactSurface& c = m.contacts[k];
   // What this pair leaves to the next point if this one is established: untouched memory
   // unless it touches (written only when the evaluation records).
   auto not_touching = [&] {
-    if (!record) return;
+    if (!record) return false;
     next = mem;
     next.touching = false;
     next.from_behind = false;
+    return false;
   };
   // A trial needs the forces alone. A pair that came from behind and touched at the last
   // established point has none whether it still touches or not (no force until it is wholly
   // in front again), so it needs nothing more.
-  if (!record && mem.touching && mem.from_behind) return;
+  if (!record && mem.touching && mem.from_behind) return false;
   // A centre farther in front of the plane than the largest semiaxis cannot touch it: the
   // same outcome as delta <= 0 below, without the support point.
   const double center_distance = s.normal.dot(pe.center - s.corners[0]);
-  if (pe.bounded && center_distance > pe.largest_semiaxis * (1.0 + 1e-12)) {
-    not_touching();
-    return;
-  }
+  if (pe.bounded && center_distance > pe.largest_semiaxis * (1.0 + 1e-12)) return not_touching();
 
   // Deepest point of the ellipsoid behind the plane (2.5.3)-(2.5.5): the support point in
   // the direction -n. In segment components nb = A n; the extent of the ellipsoid along
@@ -273,26 +281,51 @@ void add_pair_force(const Model& m, const ForceContext& ctx, PairWrites w,
   const double h = std::sqrt(nb.dot(pe.D2.cwiseProduct(nb)));
   if (h <= 0.0) {
     if (record) next = mem;
-    return;
+    return false;
   }
   const double delta = h - center_distance;
-  if (delta <= 0.0) {
-    not_touching();
-    return;
-  }
+  if (delta <= 0.0) return not_touching();
   // The penetration-limit test on first contact: a first deflection deeper than the limit
   // means the ellipsoid came from behind; no force until it is wholly in front again.
   const bool from_behind = mem.touching ? mem.from_behind : (delta > c.penetration_limit);
   // A pair that came from behind has no force. A trial needs the force alone; an established
   // point off the print times needs this pair's memory alone: it touches, from behind, its law
-  // as it was (what the full computation below leaves for it).
+  // as it was (what the second stage leaves for it).
   if (from_behind && !w.interaction) {
     if (record) next = InteractionMemory{mem.law, true, true};
-    return;
+    return false;
   }
+  sup.q = q;
+  sup.k = k;
+  sup.r0_b = pe.ellipsoid.center_b - pe.D2.cwiseProduct(nb) * (1.0 / h);
+  sup.delta = delta;
+  sup.from_behind = from_behind;
+  return true;
+}
+
+// The second stage of a pair whose ellipsoid reaches behind the plane, (2.5.6)-(2.5.23): adds
+// its force to `forces` (and, for the debug printout of switch 7 level 3, its generalized force
+// to *debug_QS), and writes what `w` says: the memory this pair leaves to the next point
+// (`next`), its share of the ellipsoid's force and its warning, its interaction (`out`). Its
+// steps (the point's motion and surface coordinates, the law, the records) are read against
+// the report in this order, each returns early for what a trial or an established point does
+// not need, and the later ones use nearly everything the earlier ones found (delta, its rate,
+// X, Y, the effectiveness, the law's result). The debug printouts, which stand alone, are
+// functions.
+void add_pair_force(const Model& m, const ForceContext& ctx, PairWrites w,
+                    const PlacedEllipsoid& pe, const PairSupport& sup, const SurfacePlacement& s,
+                    const InteractionMemory& mem, InteractionMemory& next, SegmentForceSums& forces,
+                    Vec12* debug_QS, ContactOutcome& out) {
+  const bool record = w.memory;
+  DebugSink* dbg = w.debug;
+  const int e = pe.index, k = sup.k;
+  const Ellipsoid& el = pe.ellipsoid;
+  const ContactSurface& c = m.contacts[k];
+  const Vec3& r0_b = sup.r0_b;
+  const double delta = sup.delta;
+  const bool from_behind = sup.from_behind;
 
   // Position and velocity of the material point; its Jacobian only where a force acts.
-  const Vec3 r0_b = el.center_b - pe.D2.cwiseProduct(nb) * (1.0 / h);
   const BodyKinematics::Motion p = ctx.body.motion(el.segment, r0_b);
 
   const auto [X, Y] = surface_coordinates(s, p.position);
@@ -373,6 +406,7 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
   const PairWrites writes{record, record && ctx.list_interactions, dbg};
   // `next` is written only when the evaluation records; a trial passes a stand-in.
   InteractionMemory unrecorded;
+  std::array<PairSupport, kMaxContacts> reaching;  // an ellipsoid's pairs behind their planes
   for (int e = 0; e < kMaxEllipsoids; ++e) {
     const Ellipsoid& el = m.ellipsoids[e];
     if (!el.present) continue;
@@ -385,11 +419,19 @@ void add_contact_forces(const Model& m, const ContactPairs& pairs, const Surface
                              el.semiaxes.minCoeff() > 0.0};
     if (dbg) print_ellipsoid(e, el, pe.A, pe.center, pe.D2, *dbg);
 
-    // The pairs of this ellipsoid (W-card inhibited pairs are not among them).
+    // The pairs of this ellipsoid (W-card inhibited pairs are not among them), in two stages
+    // (pair_support says why).
+    int n = 0;
     for (int q = pairs.first[e]; q < pairs.first[e + 1]; ++q) {
       const int k = pairs.pairs[q].contact;
       InteractionMemory& pair_next = record ? next[q] : unrecorded;
-      add_pair_force(m, ctx, writes, pe, k, placed[k], last[q], pair_next, forces, running, out);
+      n += pair_support(m, writes, pe, q, k, placed[k], last[q], pair_next, reaching[n]);
+    }
+    for (int r = 0; r < n; ++r) {
+      const PairSupport& sup = reaching[r];
+      InteractionMemory& pair_next = record ? next[sup.q] : unrecorded;
+      add_pair_force(m, ctx, writes, pe, sup, placed[sup.k], last[sup.q], pair_next, forces,
+                     running, out);
     }
   }
   Vec12 QS = Vec12::Zero();
