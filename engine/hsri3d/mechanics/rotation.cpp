@@ -61,24 +61,13 @@ Vec3 euler_angles(const Mat3& A) {
   return euler_angles(A(0, 0), A(0, 1), A(0, 2), A(1, 2), A(2, 2));
 }
 
-namespace {
-
-// Time derivative of (2.3.5) at fixed angle accelerations (= 0).
-Vec3 rate_bias(double ct, double st, double cr, double sr, const Vec3& r) {
+Vec3 euler_rate_bias(const EulerFrame& f, const Vec3& r) {
+  // Time derivative of (2.3.5) at fixed angle accelerations (= 0).
+  const double ct = f.cos_theta, st = f.sin_theta, cr = f.cos_phi, sr = f.sin_phi;
   const double pd = r[0], td = r[1], fd = r[2];
   return Vec3(-pd * td * ct,                                      //
               pd * (fd * cr * ct - td * sr * st) - td * fd * sr,  //
               pd * (-fd * sr * ct - td * cr * st) - td * fd * cr);
-}
-
-}  // namespace
-
-Vec3 euler_rate_bias(const Vec3& a, const Vec3& r) {
-  return rate_bias(std::cos(a[1]), std::sin(a[1]), std::cos(a[2]), std::sin(a[2]), r);
-}
-
-Vec3 euler_rate_bias(const EulerFrame& f, const Vec3& r) {
-  return rate_bias(f.cos_theta, f.sin_theta, f.cos_phi, f.sin_phi, r);
 }
 
 }  // namespace hsri3d

@@ -57,9 +57,8 @@ inline Vec3 euler_angles(double a00, double a01, double a02, double a12, double 
 }
 
 // d/dt(E) * rates: the part of the segment-frame angular acceleration that does not contain the
-// angle accelerations (alpha_dot = E * angle_accel + edot_rates).
-Vec3 euler_rate_bias(const Vec3& angles, const Vec3& rates);
-// The same from a frame's sines and cosines (no trigonometric function evaluated).
+// angle accelerations (alpha_dot = E * angle_accel + edot_rates), from the frame's sines and
+// cosines of pitch and roll (no trigonometric function evaluated again).
 Vec3 euler_rate_bias(const EulerFrame& f, const Vec3& rates);
 
 }  // namespace hsri3d

@@ -97,8 +97,7 @@ bool VehicleMotion::update(double t, VehicleState& s, bool s_is_earlier) const {
   set_euler_frame(sigma[3], sigma[4], sigma[5], s.frame);
   const Mat3 AT = s.frame.A.transpose();
   s.omega = AT * (s.frame.E * rates);
-  // The frame's sines and cosines of pitch and roll: the same values euler_rate_bias(angles,
-  // rates) would find again.
+  // The rate term from the frame's sines and cosines of pitch and roll, not found again.
   s.omega_dot = AT * (s.frame.E * acc + euler_rate_bias(s.frame, rates));
   return true;
 }
