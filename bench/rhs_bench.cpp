@@ -32,7 +32,9 @@ void right_hand_side(benchmark::State& state, bool establishing) {
     benchmark::DoNotOptimize(zdd.data());
     benchmark::ClobberMemory();
   }
-  const Evaluation& established = run_state.occupant.established;
+  // What was measured, from an established point at this state (a trial lists no interactions).
+  dynamics.accelerations(t, z, zd, zdd, true);
+  const Evaluation& established = dynamics.last_evaluation();
   state.counters["touching"] = double(established.contacts.interactions.size());
   state.counters["neck_stop_moment"] = established.joints[0].stop_moment.norm();
 }

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <utility>
 
-#include "hsri3d/simulation/recording.h"
-
 namespace hsri3d {
 
 State State::initial(const ThreeSegmentOccupant& occupant) {
@@ -16,9 +14,12 @@ State State::initial(const ThreeSegmentOccupant& occupant) {
 
 OccupantSystem::OccupantSystem(const ThreeSegmentOccupant& occupant, OccupantState& state,
                                DebugSink* debug)
-    : occupant_(occupant), state_(state), debug_(debug), trial_next_(occupant.initial_memory()) {
+    : occupant_(occupant),
+      state_(state),
+      debug_(debug),
+      print_times_(occupant.model()),
+      trial_next_(occupant.initial_memory()) {
   occupant_.reserve(trial_);
-  occupant_.reserve(state_.established);
 }
 
 void OccupantSystem::accelerations(double t, const VecX& z, const VecX& zd, VecX& zdd,
@@ -31,10 +32,9 @@ void OccupantSystem::accelerations(double t, const VecX& z, const VecX& zd, VecX
   }
   // An established point lists its contact interactions only on a print time, where STASH
   // keeps them (Run::record).
-  const EvaluationPurpose purpose = !establish ? EvaluationPurpose::Trial
-                                    : print_time(occupant_.model(), t)
-                                        ? EvaluationPurpose::Printed
-                                        : EvaluationPurpose::Established;
+  const EvaluationPurpose purpose = !establish           ? EvaluationPurpose::Trial
+                                    : print_times_.of(t) ? EvaluationPurpose::Printed
+                                                         : EvaluationPurpose::Established;
   occupant_.evaluate(t, z, zd, s.memory, trial_next_, trial_, workspace_, debug_, purpose);
   zdd = trial_.zdd;
   if (!establish) return;
@@ -44,10 +44,12 @@ void OccupantSystem::accelerations(double t, const VecX& z, const VecX& zd, VecX
   std::swap(s.memory, trial_next_);
   s.last_establish_time = t;
   s.any_established = true;
-  s.established = trial_;
+  // The established evaluation is recorded from where it was made: the State keeps what a run
+  // continues from, and the evaluation is not part of that (a copy of its 2.5 KB at every
+  // established point was 2 % of `simulate`).
+  const Evaluation& ev = trial_;
   if (debug_ && (debug_->on(16, 1) || debug_->on(16, 3))) {
     // SPX/SPY at the established point: head A-P (XHPP); chest A-P, chest S-I, head lateral
-    const Evaluation& ev = s.established;
     if (debug_->on(16, 1)) {
       const StepSample a = step_sample(occupant_, ev);
       debug_->line(16, -1, {t, a.head_acceleration_b.x()});
@@ -61,7 +63,7 @@ void OccupantSystem::accelerations(double t, const VecX& z, const VecX& zd, VecX
       debug_->line(16, -1, ev.zdd.data(), kDof);
     }
   }
-  if (on_establish_) on_establish_(s.established);
+  if (on_establish_) on_establish_(ev);
 }
 
 }  // namespace hsri3d

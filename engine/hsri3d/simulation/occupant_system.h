@@ -2,7 +2,7 @@
 // The report's three-segment occupant behind the integrators' contract (second_order_system.h):
 // each evaluation goes to ThreeSegmentOccupant::evaluate from the committed memory of the run's
 // OccupantState; an evaluation that establishes a point commits its memory there (by swapping,
-// never copying), keeps the evaluation as the established one and tells the recorder.
+// never copying) and gives the evaluation to the recorder.
 // Establishing the same time again (a starter's improvement pass) starts again from the memory
 // that point started from.
 
@@ -10,6 +10,7 @@
 
 #include "hsri3d/integration/second_order_system.h"
 #include "hsri3d/mechanics/occupant.h"
+#include "hsri3d/simulation/recording.h"
 #include "hsri3d/simulation/state.h"
 
 namespace hsri3d {
@@ -30,13 +31,16 @@ class OccupantSystem final : public SecondOrderSystem {
 
   const ThreeSegmentOccupant& occupant() const { return occupant_; }
   const OccupantState& state() const { return state_; }
+  // The evaluation made last (after one that established a point, that point's), until the next.
+  const Evaluation& last_evaluation() const { return trial_; }
 
  private:
   const ThreeSegmentOccupant& occupant_;
   OccupantState& state_;
   DebugSink* debug_;
+  PrintTimes print_times_;  // which established points are on a print time
   OccupantWorkspace workspace_;
-  Evaluation trial_;        // scratch of every evaluation
+  Evaluation trial_;        // every evaluation is made here (the established ones recorded from it)
   ForceMemory trial_next_;  // the memory a trial would commit
   std::function<void(const Evaluation&)> on_establish_;
 };

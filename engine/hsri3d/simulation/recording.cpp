@@ -7,13 +7,7 @@
 
 namespace hsri3d {
 
-std::optional<double> print_time(const Model& m, double t) {
-  const double dt_print = m.controls.dt_print;
-  const double eps = m.effective_time_epsilon();
-  const double k = std::round(t / dt_print);
-  if (std::abs(t - k * dt_print) <= eps && t <= m.switches.t_max + eps) return k * dt_print;
-  return std::nullopt;
-}
+std::optional<double> print_time(const Model& m, double t) { return PrintTimes(m).of(t); }
 
 PrintPoint print_point(const ThreeSegmentOccupant& occupant, const Evaluation& ev) {
   PrintPoint p;

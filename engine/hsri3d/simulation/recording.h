@@ -4,6 +4,7 @@
 // a print time give a PrintPoint (the printed pages, Tables 10-15). New negative-permanent-set
 // warnings become messages in the report's words, once per interaction and belt segment.
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -17,6 +18,26 @@ namespace hsri3d {
 // the print step, and not beyond the final time, it is printed as k times the print step.
 // Nothing for any other time.
 std::optional<double> print_time(const Model& m, double t);
+
+// print_time() of one model, its print step, time epsilon and final time found once: a run asks
+// at every established point (twice: what the evaluation is for, and its recording), and the
+// epsilon alone is a halving per subdivision (Model::effective_time_epsilon).
+class PrintTimes {
+ public:
+  explicit PrintTimes(const Model& m)
+      : dt_print_(m.controls.dt_print),
+        epsilon_(m.effective_time_epsilon()),
+        t_max_(m.switches.t_max) {}
+  std::optional<double> of(double t) const {
+    const double k = std::round(t / dt_print_);
+    if (std::abs(t - k * dt_print_) <= epsilon_ && t <= t_max_ + epsilon_) return k * dt_print_;
+    return std::nullopt;
+  }
+  double epsilon() const { return epsilon_; }  // the model's effective time epsilon
+
+ private:
+  double dt_print_, epsilon_, t_max_;
+};
 
 PrintPoint print_point(const ThreeSegmentOccupant& occupant, const Evaluation& ev);
 StepSample step_sample(const ThreeSegmentOccupant& occupant, const Evaluation& ev);

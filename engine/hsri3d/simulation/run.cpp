@@ -24,6 +24,7 @@ Run::Run(std::shared_ptr<const Model> model, RunOptions options)
     : model_(std::move(model)),
       occupant_(std::make_shared<const ThreeSegmentOccupant>(*model_,
                                                              options.literal_negative_force_rule)),
+      print_times_(*model_),
       options_(std::move(options)),
       state_(State::initial(*occupant_)) {
   result_.model = *model_;
@@ -56,11 +57,10 @@ void Run::with_engine(Body&& body) {
 // STASH: every established point gives a StepSample; those on a multiple of the print step give
 // a PrintPoint. A point established again (a starter's improvement) replaces its first recording.
 void Run::record(const ThreeSegmentOccupant& occupant, const Evaluation& ev) {
-  const Model& m = *model_;
-  const double eps = m.effective_time_epsilon();
+  const double eps = print_times_.epsilon();
   StepSample sample = step_sample(occupant, ev);
   std::optional<PrintPoint> point;
-  if (const std::optional<double> printed = print_time(m, ev.t)) {
+  if (const std::optional<double> printed = print_times_.of(ev.t)) {
     point = print_point(occupant, ev);
     point->time = *printed;
   }

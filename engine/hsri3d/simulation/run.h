@@ -14,6 +14,7 @@
 
 #include "hsri3d/mechanics/occupant.h"
 #include "hsri3d/model/model.h"
+#include "hsri3d/simulation/recording.h"
 #include "hsri3d/simulation/run_options.h"
 #include "hsri3d/simulation/state.h"
 #include "hsri3d/simulation/time_history.h"
@@ -51,6 +52,7 @@ class Run {
 
   std::shared_ptr<const Model> model_;
   std::shared_ptr<const ThreeSegmentOccupant> occupant_;  // constant: shared by copies
+  PrintTimes print_times_;                                // the model's print times (STASH)
   RunOptions options_;
   State state_;
   RunResult result_;

@@ -6,8 +6,10 @@
 //                established points with their coordinates, velocities and accelerations
 //                (common XX), the step-size level, the counters, Hamming's modifier;
 //   occupant     the three-segment occupant's: the load-deflection memory of every contact pair
-//                and belt segment (ULP/ULT), the memory the last point started from, the last
-//                established evaluation, and the warnings already given.
+//                and belt segment (ULP/ULT), the memory the last point started from, and the
+//                warnings already given. The last established evaluation is not part of it: it
+//                is recorded (simulation/recording.h) when it is made, and a run continues from
+//                the memories alone.
 //
 // A copy taken between steps, continued with the same Model and options, gives the same results
 // as the run it was taken from (Run in run.h copies it so; tests/regression/snapshot_test.cpp).
@@ -27,7 +29,6 @@ struct OccupantState {
   ForceMemory memory_before;  // what that point started from (to establish its time again)
   double last_establish_time = -1e300;
   bool any_established = false;
-  Evaluation established;  // the last established evaluation, recorded from
   // Negative-permanent-set warnings already given: once per interaction and belt segment.
   std::vector<std::pair<int, int>> warned_interactions;
   std::vector<int> warned_belts;
