@@ -2,12 +2,14 @@
 // empty, foreign, corrupt, cut short, edited, of another format version or of different runs;
 // requests with unknown variables or intervals outside the run. Never a crash.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
 
+#include "hsri3d/output/results_csv.h"
 #include "hsri3d/output/results_json.h"
 #include "hsri3d/output/summary_file.h"
 #include "hsri3d/query/requests.h"
@@ -68,6 +70,36 @@ TEST(BadResults, MissingEmptyFolderForeignAndBinary) {
                                          "ELF\x02\x01\x01\0\0\0",
                                          10));
   EXPECT_TRUE(contains(read_error(f.dir / "binary.bin"), "it begins '?ELF"));
+}
+
+// The fingerprint is the standard FNV-1a; files of earlier builds, hashed from the standard's
+// offset basis without its last digit, are still read (CSV and JSON alike), and an edited one is
+// refused whichever basis its fingerprint has.
+TEST(BadResults, FingerprintsOfTheStandardAndOfEarlierBuildsAreAccepted) {
+  Files f("fingerprint_basis");
+  const ResultsFile t = read_results(f.csv.string());
+  const std::string rows = csv_rows(t);
+  Fnv1a standard, earlier(Fnv1a::kEarlierBasis);
+  standard.add(rows);
+  earlier.add(rows);
+  const std::string now = fmt::format("{:016x}", standard.value());
+  const std::string before = fmt::format("{:016x}", earlier.value());
+  ASSERT_NE(now, before);
+  const std::string csv = slurp(f.csv), json = slurp(f.json);
+  ASSERT_TRUE(contains(csv, "\"fingerprint\":\"" + now + "\""));  // what a run writes now
+  auto with = [](std::string text, const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  spit(f.csv, with(csv, now, before));
+  spit(f.json, with(json, now, before));
+  EXPECT_EQ(read_error(f.csv), "");
+  EXPECT_EQ(read_error(f.json), "");
+  EXPECT_EQ(read_results(f.json.string()).rows, t.rows);
+  std::string edited = with(csv, now, before);
+  edited.replace(edited.find(",19.4,"), 6, ",19.5,");
+  spit(f.csv, edited);
+  EXPECT_TRUE(contains(read_error(f.csv), "its rows do not match the fingerprint on line 1"));
 }
 
 TEST(BadResults, CsvCutShortEditedOrMislabelled) {

@@ -2,6 +2,7 @@
 // made from the digits the rounding formatted must be the text csv_rows() writes from the rounded
 // table, for the sample run and for values where a 10-digit decimal does not read back as itself
 // (subnormal numbers, a rounding that overflows).
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -28,6 +29,28 @@ TEST(ResultsRows, FormattedOnceTheyAreTheTextOfTheRoundedTable) {
   EXPECT_GT(rows.size(), 100000u);
   EXPECT_EQ(rows, csv_rows(t));
   EXPECT_EQ(rows, csv_rows(tabulate(run)));
+}
+
+TEST(ResultsRows, TheFingerprintHashedAsTheRowsAreMadeIsThatOfTheWholeText) {
+  const RunResult run = sample_run();
+  std::string rows, fingerprint;
+  const ResultsFile t = tabulate(run, &rows, &fingerprint);
+  EXPECT_EQ(fingerprint, csv_fingerprint(rows));
+  EXPECT_EQ(fingerprint, results_fingerprint(t));
+  ASSERT_EQ(fingerprint.size(), 16u);
+  // FNV-1a's published values (64 bits): of no text, and of "a" (the hash in one piece and in
+  // several is the same).
+  EXPECT_EQ(csv_fingerprint(""), "cbf29ce484222325");
+  EXPECT_EQ(csv_fingerprint("a"), "af63dc4c8601ec8c");
+  Fnv1a pieces;
+  pieces.add(std::string_view(rows).substr(0, 1000));
+  pieces.add("");
+  pieces.add(std::string_view(rows).substr(1000));
+  EXPECT_EQ(fmt::format("{:016x}", pieces.value()), fingerprint);
+  // A changed digit changes it.
+  std::string edited = rows;
+  edited[edited.size() / 2] = edited[edited.size() / 2] == '1' ? '2' : '1';
+  EXPECT_NE(csv_fingerprint(edited), fingerprint);
 }
 
 TEST(ResultsRows, SubnormalAndOverflowingValuesAreWrittenAsTheirRoundedValue) {

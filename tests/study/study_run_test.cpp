@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -46,6 +48,30 @@ std::string error_of(const std::string& text) {
 }
 
 }  // namespace
+
+// The study's fingerprint (kept in its database, so that a database of another study is
+// refused) is FNV-1a over the study file's text and the base's, each followed by a 0xff byte:
+// here against that hash written out, and changed by a change of either text.
+TEST(StudyFile, FingerprintIsTheHashOfBothTexts) {
+  const PreparedStudy prepared = prepare_study(
+      read_study_text(study_text("  k: {path: contacts.seat_cushion.k1, range: [1, 2]}\n",
+                                 "{type: sobol, runs: 2}"),
+                      "s.yaml"));
+  const Study& st = prepared.study;
+  ASSERT_FALSE(st.file_text.empty());
+  ASSERT_FALSE(st.base_text.empty());
+  std::uint64_t h = 14695981039346656037ull;
+  for (const std::string* text : {&st.file_text, &st.base_text}) {
+    for (unsigned char c : *text) h = (h ^ c) * 1099511628211ull;
+    h = (h ^ 0xffu) * 1099511628211ull;
+  }
+  char expected[17];
+  std::snprintf(expected, sizeof expected, "%016llx", static_cast<unsigned long long>(h));
+  EXPECT_EQ(study_fingerprint(st), expected);
+  Study other = st;
+  other.base_text += " ";
+  EXPECT_NE(study_fingerprint(other), study_fingerprint(st));
+}
 
 TEST(StudyFile, ErrorsNameTheLineAndKey) {
   // An unknown path, with the key that is there.

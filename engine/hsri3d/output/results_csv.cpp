@@ -22,14 +22,7 @@ namespace {
 
 constexpr const char* kCsvMagic = "# hsri3d-results-csv ";
 
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
+std::string fingerprint_text(const Fnv1a& h) { return fmt::format("{:016x}", h.value()); }
 
 }  // namespace
 
@@ -220,11 +213,23 @@ std::string results_fingerprint(const ResultsFile& table) {
   return csv_fingerprint(csv_rows(table));
 }
 
-std::string csv_fingerprint(const std::string& body) { return fmt::format("{:016x}", fnv1a(body)); }
+std::string csv_fingerprint(const std::string& body) {
+  Fnv1a h;
+  h.add(body);
+  return fingerprint_text(h);
+}
+
+bool fingerprint_matches(const std::string& stated, const ResultsFile& table) {
+  const std::string rows = csv_rows(table);
+  if (stated == csv_fingerprint(rows)) return true;
+  Fnv1a earlier(Fnv1a::kEarlierBasis);
+  earlier.add(rows);
+  return stated == fingerprint_text(earlier);
+}
 
 ResultsFile tabulate(const RunResult& run) { return tabulate(run, nullptr); }
 
-ResultsFile tabulate(const RunResult& run, std::string* rows) {
+ResultsFile tabulate(const RunResult& run, std::string* rows, std::string* fingerprint) {
   ResultsFile t;
   t.hsri3d_version = HSRI3D_VERSION;
   t.title = run.model.title;
@@ -234,20 +239,36 @@ ResultsFile tabulate(const RunResult& run, std::string* rows) {
   t.channels = channels::run_channels(run);
   t.times.reserve(run.points.size());
   t.rows.reserve(run.points.size());
+  // The text appended since the last call goes into the fingerprint's hash.
+  Fnv1a hash;
+  size_t hashed = 0;
+  auto hash_new_text = [&] {
+    if (!fingerprint) return;
+    hash.add(std::string_view(*rows).substr(hashed));
+    hashed = rows->size();
+  };
   if (rows) {  // the heading of csv_rows(t), then each row as the values are rounded
     *rows = csv_heading(t);
     rows->reserve(rows->size() + run.points.size() * (t.channels.size() + 1) * 12);
+    hash_new_text();
   }
   for (const auto& p : run.points) {
     t.times.push_back(round_value(p.time, rows));
     std::vector<double> row;
     row.reserve(t.channels.size());
     for (const auto& c : t.channels) {
-      if (rows) *rows += ',';
+      if (rows) {
+        hash_new_text();  // the value before and this comma, while this value is formatted
+        *rows += ',';
+      }
       row.push_back(round_value(channels::channel_value(c, p, run.model), rows));
     }
     t.rows.push_back(std::move(row));
     if (rows) *rows += '\n';
+  }
+  if (fingerprint) {
+    hash_new_text();
+    *fingerprint = fingerprint_text(hash);
   }
   t.model_known = true;
   for (const auto& c : run.model.contacts)
@@ -411,7 +432,7 @@ ResultsFile read_results_csv(const std::string& path) {
                            head["rows"].get<long>(), t.times.size()));
   if (t.times.empty()) throw fail("it has no data rows");
   if (!head.contains("fingerprint") || !head["fingerprint"].is_string() ||
-      head["fingerprint"].get<std::string>() != results_fingerprint(t))
+      !fingerprint_matches(head["fingerprint"].get<std::string>(), t))
     throw fail("its rows do not match the fingerprint on line 1 (the file was edited or damaged)");
   return t;
 }

@@ -10,9 +10,11 @@
 // ResultsFile is what every results file reads back into (this CSV, the JSON summary beside it,
 // or the TALK3 summary file of logical unit 2) and what the query program (TALK3) asks.
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hsri3d/output/channels.h"
@@ -84,8 +86,11 @@ struct ResultsFile {
 // hold (so that a table read back from any of the files equals this one exactly).
 ResultsFile tabulate(const RunResult& run);
 // The same, and `rows` receives csv_rows() of the table, made from the digits the rounding
-// already formatted (each value is formatted once).
-ResultsFile tabulate(const RunResult& run, std::string* rows);
+// already formatted (each value is formatted once); `fingerprint`, when given (with `rows`),
+// receives csv_fingerprint(*rows), hashed piece by piece as the rows are made. The hash is a
+// chain of one multiplication a byte, which no processor shortens; beside the formatting of the
+// values that follow, it runs in the time they take, where after them it added its own.
+ResultsFile tabulate(const RunResult& run, std::string* rows, std::string* fingerprint = nullptr);
 
 // Writes the CSV (atomically: a temporary file beside `path`, then a rename).
 void write_results_csv(const std::string& path, const RunResult& run);
@@ -105,6 +110,32 @@ ResultsFile read_results_csv(const std::string& path);
 // rows as written. A CSV whose rows do not match it was edited or cut short.
 std::string results_fingerprint(const ResultsFile& table);
 std::string csv_fingerprint(const std::string& rows);  // of csv_rows()
+
+// FNV-1a, 64 bits (the fingerprint's hash, docs/results-format.md), of a text given in pieces:
+// the same value as of the pieces joined.
+class Fnv1a {
+ public:
+  static constexpr std::uint64_t kOffsetBasis = 14695981039346656037ull;  // the standard's
+  // The basis that results files of earlier builds were written with (the standard's without
+  // its last digit, a slip found in December 2026); the readers accept their fingerprints too.
+  static constexpr std::uint64_t kEarlierBasis = 1469598103934665603ull;
+
+  explicit Fnv1a(std::uint64_t basis = kOffsetBasis) : h_(basis) {}
+  void add(std::string_view piece) {
+    for (unsigned char c : piece) {
+      h_ ^= c;
+      h_ *= 1099511628211ull;
+    }
+  }
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_;
+};
+
+// Whether `stated` (a results file's fingerprint) is that of the table's rows, hashed from the
+// standard's basis or, for files written before it was used, from the earlier one.
+bool fingerprint_matches(const std::string& stated, const ResultsFile& table);
 
 // Values as the files write them: 10 significant digits, "nan"/"inf" for non-finite.
 std::string format_value(double v);

@@ -151,11 +151,10 @@ void write_results_json(const std::string& path, const RunResult& run,
 void write_results(const std::string& path, const RunResult& run, const nlohmann::json& injury) {
   // The rows are formatted once, as they are rounded: for the CSV and for the fingerprint both
   // files carry.
-  std::string rows;
-  ResultsFile t = tabulate(run, &rows);
+  std::string rows, fingerprint;
+  ResultsFile t = tabulate(run, &rows, &fingerprint);
   t.injury = injury;
   std::string stem = stem_of(path);
-  const std::string fingerprint = csv_fingerprint(rows);
   write_results_csv(stem + ".csv", t, rows, fingerprint);
   write_results_json(stem + ".json", t, fingerprint);
 }
@@ -215,7 +214,7 @@ ResultsFile read_results_json(const std::string& path) {
       throw ResultsError(fmt::format("'{}' names its time histories '{}', which does not exist",
                                      path, csv.string()));
     ResultsFile t = read_results_csv(csv.string());
-    if (th.at("fingerprint").get<std::string>() != results_fingerprint(t))
+    if (!fingerprint_matches(th.at("fingerprint").get<std::string>(), t))
       throw ResultsError(fmt::format(
           "'{}' and '{}' belong to different runs (their fingerprints differ): write them again "
           "together",

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "hsri3d/output/channels.h"
+#include "hsri3d/output/results_csv.h"
 #include "hsri3d/scenario/naming.h"
 #include "hsri3d/scenario/units.h"
 
@@ -28,18 +29,13 @@ StudyError::StudyError(const StudyPlace& where, const std::string& message)
     : std::runtime_error(where.text() + ": " + message), where_(where), message_(message) {}
 
 std::string study_fingerprint(const Study& study) {
-  std::uint64_t h = 14695981039346656037ull;
-  auto mix = [&](const std::string& s) {
-    for (unsigned char c : s) {
-      h ^= c;
-      h *= 1099511628211ull;
-    }
-    h ^= 0xff;  // separates the two texts
-    h *= 1099511628211ull;
-  };
-  mix(study.file_text);
-  mix(study.base_text);
-  return fmt::format("{:016x}", h);
+  Fnv1a h;
+  constexpr char separator = '\xff';  // separates the two texts (no UTF-8 text has this byte)
+  h.add(study.file_text);
+  h.add(std::string_view(&separator, 1));
+  h.add(study.base_text);
+  h.add(std::string_view(&separator, 1));
+  return fmt::format("{:016x}", h.value());
 }
 
 namespace {
