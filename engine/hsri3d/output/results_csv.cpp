@@ -22,9 +22,9 @@ namespace {
 
 constexpr const char* kCsvMagic = "# hsri3d-results-csv ";
 
-std::string fingerprint_text(const Fnv1a& h) { return fmt::format("{:016x}", h.value()); }
-
 }  // namespace
+
+std::string Fnv1a::hex() const { return fmt::format("{:016x}", h_); }
 
 nlohmann::json results_controls(const Model& m) {
   const auto& c = m.controls;
@@ -216,7 +216,7 @@ std::string results_fingerprint(const ResultsFile& table) {
 std::string csv_fingerprint(const std::string& body) {
   Fnv1a h;
   h.add(body);
-  return fingerprint_text(h);
+  return h.hex();
 }
 
 bool fingerprint_matches(const std::string& stated, const ResultsFile& table) {
@@ -224,7 +224,7 @@ bool fingerprint_matches(const std::string& stated, const ResultsFile& table) {
   if (stated == csv_fingerprint(rows)) return true;
   Fnv1a earlier(Fnv1a::kEarlierBasis);
   earlier.add(rows);
-  return stated == fingerprint_text(earlier);
+  return stated == earlier.hex();
 }
 
 ResultsFile tabulate(const RunResult& run) { return tabulate(run, nullptr); }
@@ -243,7 +243,7 @@ ResultsFile tabulate(const RunResult& run, std::string* rows, std::string* finge
   Fnv1a hash;
   size_t hashed = 0;
   auto hash_new_text = [&] {
-    if (!fingerprint) return;
+    if (!rows || !fingerprint) return;
     hash.add(std::string_view(*rows).substr(hashed));
     hashed = rows->size();
   };
@@ -266,9 +266,9 @@ ResultsFile tabulate(const RunResult& run, std::string* rows, std::string* finge
     t.rows.push_back(std::move(row));
     if (rows) *rows += '\n';
   }
-  if (fingerprint) {
+  if (rows && fingerprint) {
     hash_new_text();
-    *fingerprint = fingerprint_text(hash);
+    *fingerprint = hash.hex();
   }
   t.model_known = true;
   for (const auto& c : run.model.contacts)

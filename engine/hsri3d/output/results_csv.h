@@ -128,6 +128,7 @@ class Fnv1a {
     }
   }
   std::uint64_t value() const { return h_; }
+  std::string hex() const;  // the value as a fingerprint is written: 16 hex digits
 
  private:
   std::uint64_t h_;

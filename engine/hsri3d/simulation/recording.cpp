@@ -7,8 +7,6 @@
 
 namespace hsri3d {
 
-std::optional<double> print_time(const Model& m, double t) { return PrintTimes(m).of(t); }
-
 PrintPoint print_point(const ThreeSegmentOccupant& occupant, const Evaluation& ev) {
   PrintPoint p;
   p.time = ev.t;

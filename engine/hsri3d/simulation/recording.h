@@ -14,20 +14,18 @@
 
 namespace hsri3d {
 
-// The print time of an established time t (STASH): within the time epsilon of a multiple k of
-// the print step, and not beyond the final time, it is printed as k times the print step.
-// Nothing for any other time.
-std::optional<double> print_time(const Model& m, double t);
-
-// print_time() of one model, its print step, time epsilon and final time found once: a run asks
-// at every established point (twice: what the evaluation is for, and its recording), and the
-// epsilon alone is a halving per subdivision (Model::effective_time_epsilon).
+// The print times of one model, its print step, time epsilon and final time found once: a run
+// asks at every established point (twice: what the evaluation is for, and its recording), and
+// the epsilon alone is a halving per subdivision (Model::effective_time_epsilon).
 class PrintTimes {
  public:
   explicit PrintTimes(const Model& m)
       : dt_print_(m.controls.dt_print),
         epsilon_(m.effective_time_epsilon()),
         t_max_(m.switches.t_max) {}
+  // The print time of an established time t (STASH): within the time epsilon of a multiple k of
+  // the print step, and not beyond the final time, it is printed as k times the print step.
+  // Nothing for any other time.
   std::optional<double> of(double t) const {
     const double k = std::round(t / dt_print_);
     if (std::abs(t - k * dt_print_) <= epsilon_ && t <= t_max_ + epsilon_) return k * dt_print_;

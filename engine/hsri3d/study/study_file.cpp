@@ -35,7 +35,7 @@ std::string study_fingerprint(const Study& study) {
   h.add(std::string_view(&separator, 1));
   h.add(study.base_text);
   h.add(std::string_view(&separator, 1));
-  return fmt::format("{:016x}", h.value());
+  return h.hex();
 }
 
 namespace {
