@@ -22,7 +22,11 @@ using namespace hsri3d::study;
 
 namespace {
 
-constexpr int kRuns = 40;
+// Enough runs that the study lasts well beyond the writer's commit interval (at most every
+// 50 ms, docs/studies.md) and the 5 ms polling below: with 40, a study of today's runs (2.5 ms
+// each, two threads) ended in 0.1 s, before the first commit could be seen, and the tests could
+// not stop it part-way. 200 last about 0.25 s here.
+constexpr int kRuns = 200;
 
 fs::path make_study(const std::string& name) {
   const fs::path dir = hsri3d::test::fresh_folder("resume_" + name);
