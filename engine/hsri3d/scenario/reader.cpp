@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "hsri3d/scenario/naming.h"
@@ -274,6 +275,11 @@ int Reader::number_of(std::map<std::string, int>& names, const std::string& kind
     if (auto v = number(f, n, entry.path + ".number")) {
       if (*v != std::floor(*v) || *v < 1) {
         error(n, entry.path + ".number", "expected a whole number from 1, found " + n.Scalar());
+        return 0;
+      }
+      if (*v > std::numeric_limits<int>::max()) {  // beyond an int (found by the fuzzer)
+        error(n, entry.path + ".number", "expected a whole number from 1 to 2147483647, found " +
+                                             n.Scalar());
         return 0;
       }
       return names[entry.name] = static_cast<int>(*v);
