@@ -278,8 +278,8 @@ int Reader::number_of(std::map<std::string, int>& names, const std::string& kind
         return 0;
       }
       if (*v > std::numeric_limits<int>::max()) {  // beyond an int (found by the fuzzer)
-        error(n, entry.path + ".number", "expected a whole number from 1 to 2147483647, found " +
-                                             n.Scalar());
+        error(n, entry.path + ".number",
+              "expected a whole number from 1 to 2147483647, found " + n.Scalar());
         return 0;
       }
       return names[entry.name] = static_cast<int>(*v);
